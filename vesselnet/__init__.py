@@ -1,0 +1,27 @@
+"""vesselnet: one-dimensional blood flow on vessel networks.
+
+Vessels are the edges of a graph and junctions its nodes; each node carries a
+pluggable node condition (boundary, junction, catheter tip).  One relaxation
+central scheme runs every network.
+
+>>> import vesselnet
+>>> net = vesselnet.load_network("networks/paper/insertion-rc010.yaml")  # doctest: +SKIP
+>>> res = vesselnet.simulate(net)                                        # doctest: +SKIP
+>>> res.field("distal", "Q").shape                                       # doctest: +SKIP
+(5, 400)
+"""
+
+from .errors import ConfigError, Problem, SimulationError
+from .network import Blood, Catheter, Network, Node, Vessel, load_network
+from .nodes import NodeCondition, node_type, node_types, register
+from .result import QUANTITIES, Result
+from .simulation import simulate
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "ConfigError", "Problem", "SimulationError",
+    "Blood", "Catheter", "Network", "Node", "Vessel", "load_network",
+    "NodeCondition", "node_type", "node_types", "register",
+    "QUANTITIES", "Result", "simulate",
+]

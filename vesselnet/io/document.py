@@ -1,0 +1,742 @@
+"""Loading and validating a network description.
+
+:func:`load_document` reads a network description -- a YAML file or a Python
+mapping of the same shape -- checks *everything* and either returns a
+:class:`Document` with validated, normalised data (defaults filled in) or
+raises one :class:`~vesselnet.errors.ConfigError` listing every problem, each
+located as ``file:line: path: problem; what is allowed``.
+
+The format (``[unit]`` in the network's unit system; optional keys show their
+default)::
+
+    name: insertion                 # required
+    description: ""
+    units: cgs                      # required: cgs | si
+    blood: {density: 1.06, viscosity: 0.0}      # density required, > 0
+    initial: {pressure: 0.0, velocity: 0.0}     # default initial state
+    vessels:                        # required, at least one
+      - name: proximal              # unique
+        from: inlet                 # node names
+        to: tip
+        length: 10.0                # > 0 [length]
+        radius: 0.5                 # > 0, or {proximal: r0, distal: r1}
+        wall: {young_modulus: 3.0e6, thickness: 0.05}   # or {beta: ...}
+        cells: 200                  # integer >= 1
+        catheter: {radius: 0.2, velocity: 0.0}   # optional; radius < vessel radius
+        initial: {pressure: 0.0}    # optional, per key; defaults from `initial`
+        reference_pressure: 0.0     # pressure at which `radius` is given
+        friction: {profile: 9.0}    # optional; velocity profile order > -2
+    nodes:                          # required: name -> {type, parameters}
+      inlet: {type: neumann}
+      tip: {type: catheter-tip}
+    solver: {order: 1, cfl: 0.9, limiter: minmod}
+    run: {t_end: 0.1, save_at: [0.05, 0.1], probes: [{vessel: proximal, position: 5.0}]}
+
+The normalised :attr:`Document.data` has every key above: ``radius`` is
+``{"proximal": r, "distal": r}``, ``wall`` holds the keys given (floats),
+``catheter`` and ``friction`` are ``None`` when absent, every vessel has a
+full ``initial`` mapping, and each node is ``{"type": str, "params": dict}``
+with all declared parameters of its type (``signal`` parameters parsed into
+:class:`vesselnet.signals.Signal` objects).  An optional key given as
+``null``/``None`` counts as absent.
+
+>>> doc = load_document({
+...     "name": "one tube", "units": "cgs", "blood": {"density": 1.06},
+...     "vessels": [{"name": "a", "from": "in", "to": "out", "length": 10,
+...                  "radius": 0.5, "wall": {"beta": 2e5}, "cells": 50}],
+...     "nodes": {"in": {"type": "neumann"}, "out": {"type": "neumann"}}})
+>>> doc.data["vessels"][0]["radius"], doc.data["solver"]
+({'proximal': 0.5, 'distal': 0.5}, {'order': 1, 'cfl': 0.9, 'limiter': 'minmod'})
+>>> network_ends(doc.data)["out"]
+[EndInfo(vessel='a', orientation=-1, catheter=False)]
+>>> load_document({"name": "x", "unit": "cgs"})  # doctest: +ELLIPSIS
+Traceback (most recent call last):
+    ...
+vesselnet.errors.ConfigError: 5 problems in the network description:
+  <mapping>: unit: unknown key 'unit' (did you mean 'units'?); allowed keys: name, ...
+  <mapping>: units: missing required key 'units'; one of 'cgs', 'si'
+  ...
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import ConfigError, Problem
+from ..params import REQUIRED, Param
+from .strict_yaml import format_path, load_located, parse_path
+
+__all__ = ["Document", "load_document", "network_ends", "MAPPING_FILE"]
+
+#: How the "file" of a Python-mapping description appears in problems.
+MAPPING_FILE = "<mapping>"
+
+_BAD: Any = object()  # marker: the value was invalid (a problem has been recorded)
+
+
+@dataclass(frozen=True, eq=False)
+class Document:
+    """A validated network description.
+
+    Attributes
+    ----------
+    data : dict
+        Validated, normalised description (see the module docstring).
+    file : str or None
+        The file it was read from; ``None`` for a Python mapping.
+    base_dir : pathlib.Path
+        Folder that relative paths in the description (signal tables) are
+        resolved against: the file's folder, or the current directory for
+        a mapping.
+    lines : dict
+        Path tuple -> 1-based line of every key and list item (empty for a
+        mapping); use :meth:`line`.
+    """
+
+    data: dict
+    file: str | None
+    base_dir: Path
+    lines: dict = field(default_factory=dict, repr=False)
+
+    def line(self, path) -> int | None:
+        """Line of ``path`` (a tuple or a string such as ``'vessels[1].radius'``).
+
+        Falls back to the nearest parent with a known line; ``None`` if none
+        (always for a mapping).
+
+        >>> Document({}, "net.yaml", Path("."), {("vessels",): 3,
+        ...                                       ("vessels", 1): 9}).line("vessels[1].radius")
+        9
+        """
+        return _nearest_line(self.lines, parse_path(path) if isinstance(path, str) else path)
+
+
+def _nearest_line(lines, path) -> int | None:
+    path = tuple(path)
+    for k in range(len(path), -1, -1):
+        line = lines.get(path[:k])
+        if line is not None:
+            return line
+    return None
+
+
+# --------------------------------------------------------------------------- schema
+
+def _num(doc, unit="", default=REQUIRED, **bounds) -> Param:
+    return Param("number", doc, unit=unit, default=default, **bounds)
+
+
+_POSITIVE = {"minimum": 0, "exclusive_minimum": True}
+
+_TOP_KEYS = ("name", "description", "units", "blood", "vessels", "nodes", "initial", "solver",
+             "run")
+_TOP_REQUIRED = ("name", "units", "blood", "vessels", "nodes")
+_UNITS = Param("choice", "unit system", choices=("cgs", "si"))
+
+_BLOOD = {
+    "density": _num("blood density", "density", **_POSITIVE),
+    "viscosity": _num("dynamic viscosity", "viscosity", default=0.0, minimum=0),
+}
+_INITIAL = {
+    "pressure": _num("initial pressure", "pressure", default=0.0),
+    "velocity": _num("initial velocity", "velocity", default=0.0),
+}
+_SOLVER = {
+    "order": Param("integer", "order of the scheme", default=1, minimum=1, maximum=2),
+    "cfl": _num("CFL number", default=0.9, minimum=0, exclusive_minimum=True, maximum=1),
+    "limiter": Param("choice", "slope limiter (order 2)", default="minmod",
+                     choices=("minmod", "mc")),
+}
+_SOLVER_ALLOWED = {"order": "1 or 2"}
+
+_VESSEL_KEYS = ("name", "from", "to", "length", "radius", "wall", "cells", "catheter",
+                "initial", "reference_pressure", "friction")
+_VESSEL_REQUIRED = ("name", "from", "to", "length", "radius", "wall", "cells")
+_LENGTH = _num("vessel length", "length", **_POSITIVE)
+_RADIUS = _num("lumen radius", "length", **_POSITIVE)
+_CELLS = Param("integer", "number of cells", minimum=1)
+_REF_PRESSURE = _num("pressure at which the radius is given", "pressure", default=0.0)
+_WALL = {
+    "young_modulus": _num("Young's modulus", "pressure", **_POSITIVE),
+    "thickness": _num("wall thickness", "length", **_POSITIVE),
+    "beta": _num("wall stiffness", "pressure/length", **_POSITIVE),
+}
+_WALL_ALLOWED = ("either {young_modulus: E > 0, thickness: h > 0} [pressure, length] "
+                 "or {beta: b > 0} [pressure/length]")
+_CATHETER = {
+    "radius": _num("catheter radius", "length", minimum=0),
+    "velocity": _num("catheter velocity", "velocity", default=0.0),
+}
+_FRICTION = {"profile": _num("order of the velocity profile", minimum=-2,
+                             exclusive_minimum=True)}
+_RUN_KEYS = ("t_end", "save_at", "probes")
+_T_END = _num("end time", "time", default=None, **_POSITIVE)
+_SAVE_AT = _num("save time", "time", minimum=0)
+_PROBE_KEYS = ("vessel", "position")
+
+_DESCRIBE = {
+    "name": "a string",
+    "description": "a string",
+    "units": _UNITS.allowed(),
+    "blood": "a mapping {density: > 0, viscosity: >= 0}",
+    "vessels": "a non-empty list of vessels",
+    "nodes": "a mapping of node names to {type: ..., parameters}",
+    "initial": "a mapping {pressure: p, velocity: u}",
+    "solver": "a mapping {order: 1 or 2, cfl: (0, 1], limiter: minmod or mc}",
+    "run": "a mapping {t_end: T, save_at: [t, ...], probes: [{vessel, position}, ...]}",
+    "from": "a node name",
+    "to": "a node name",
+    "length": _LENGTH.allowed(),
+    "radius": f"{_RADIUS.allowed()}, or {{proximal: r0, distal: r1}}",
+    "wall": _WALL_ALLOWED,
+    "cells": _CELLS.allowed(),
+    "type": "a registered node type",
+    "vessel": "a vessel name",
+    "position": "a number within [0, length of the vessel] [length]",
+}
+
+
+def _hint(word, options) -> str:
+    close = difflib.get_close_matches(str(word), [str(o) for o in options], n=1)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _is_list(value) -> bool:
+    return isinstance(value, (list, tuple))
+
+
+def _kind_name(value) -> str:
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, bool):
+        return f"the boolean {value!r}"
+    if isinstance(value, Mapping):
+        return "a mapping"
+    if _is_list(value):
+        return "a list"
+    if isinstance(value, str):
+        return f"the string {value!r}"
+    return repr(value)
+
+
+# --------------------------------------------------------------------------- checker
+
+class _Checker:
+    """Collects the problems of one document while normalising it."""
+
+    def __init__(self, file, lines, base_dir, problems):
+        self.file = file
+        self.lines = lines
+        self.base_dir = base_dir
+        self.problems = problems
+
+    # -- reporting --------------------------------------------------------
+    def add(self, path, message, allowed=""):
+        self.problems.append(Problem(format_path(path), message, allowed, self.file,
+                                     _nearest_line(self.lines, path)))
+
+    # -- generic pieces ----------------------------------------------------
+    def mapping(self, value, path, keys, required=(), *, what="", describe=None):
+        """``value`` as a dict if it is a mapping; report unknown and missing keys."""
+        if not isinstance(value, Mapping):
+            self.add(path, f"must be a mapping, got {_kind_name(value)}",
+                     what or f"a mapping with the keys {', '.join(keys)}")
+            return None
+        for key in value:
+            if key not in keys:
+                self.add(path + (key,), f"unknown key {key!r}{_hint(key, keys)}",
+                         "allowed keys: " + ", ".join(keys))
+        describe = {**_DESCRIBE, **(describe or {})}
+        for key in required:
+            if value.get(key) is None:
+                msg = (f"missing required key {key!r}" if key not in value
+                       else f"required key {key!r} has no value")
+                self.add(path + (key,), msg, describe.get(key, ""))
+        return dict(value)
+
+    def param(self, m, key, path, param, allowed=None):
+        """Validated value of ``m[key]`` by ``param``, its default, or ``_BAD``.
+
+        Missing required keys are reported by :meth:`mapping`, not here.
+        """
+        value = m.get(key)
+        if value is None:
+            return _BAD if param.required else param.default
+        msg = param.check(value)
+        if msg is not None:
+            if msg.startswith("must be"):
+                msg += f", got {value!r}"
+            self.add(path + (key,), msg, allowed or param.allowed())
+            return _BAD
+        if param.kind == "number":
+            return float(value)
+        if param.kind == "integer":
+            return int(value)
+        return value
+
+    def params(self, m, path, spec, allowed=None):
+        allowed = allowed or {}
+        return {k: self.param(m, k, path, p, allowed.get(k)) for k, p in spec.items()}
+
+    def text(self, m, key, path, default=_BAD, *, nonempty=True):
+        value = m.get(key)
+        if value is None:
+            return default
+        if not isinstance(value, str):
+            self.add(path + (key,), f"must be a string, got {_kind_name(value)}", "a string")
+            return _BAD
+        if nonempty and not value.strip():
+            self.add(path + (key,), "must not be empty", "a non-empty string")
+            return _BAD
+        return value
+
+    def section(self, doc, key, spec, allowed=None):
+        """An optional mapping section of simple parameters, defaults filled."""
+        value = doc.get(key)
+        if value is None:
+            return {k: p.default for k, p in spec.items()}
+        m = self.mapping(value, (key,), tuple(spec))
+        if m is None:
+            return {k: (p.default if not p.required else _BAD) for k, p in spec.items()}
+        return self.params(m, (key,), spec, allowed)
+
+    # -- the document -------------------------------------------------------
+    def document(self, raw):
+        doc = self.mapping(raw, (), _TOP_KEYS, _TOP_REQUIRED,
+                           what="a mapping with the keys " + ", ".join(_TOP_KEYS))
+        if doc is None:
+            return None
+        out = {
+            "name": self.text(doc, "name", ()),
+            "description": self.text(doc, "description", (), "", nonempty=False),
+            "units": self.param(doc, "units", (), _UNITS),
+        }
+        blood = self.mapping(doc["blood"], ("blood",), tuple(_BLOOD), ("density",)) \
+            if doc.get("blood") is not None else None
+        out["blood"] = self.params(blood, ("blood",), _BLOOD) if blood is not None else _BAD
+        out["initial"] = self.section(doc, "initial", _INITIAL)
+        out["vessels"] = self.vessels(doc.get("vessels"), out["initial"])
+        out["nodes"] = self.nodes(doc.get("nodes"))
+        out["solver"] = self.section(doc, "solver", _SOLVER, _SOLVER_ALLOWED)
+        out["run"] = self.run(doc.get("run"), out["vessels"])
+        if out["vessels"] is not _BAD and out["nodes"] is not _BAD:
+            self.topology(out["vessels"], out["nodes"])
+        return {key: out[key] for key in _TOP_KEYS}
+
+    # -- vessels ---------------------------------------------------------------
+    def vessels(self, value, initial):
+        path = ("vessels",)
+        if value is None:
+            return _BAD  # reported as missing
+        if not _is_list(value):
+            self.add(path, f"must be a list of vessels, got {_kind_name(value)}",
+                     _DESCRIBE["vessels"])
+            return _BAD
+        if not value:
+            self.add(path, "needs at least one vessel", _DESCRIBE["vessels"])
+            return _BAD
+        out = [self.vessel(v, path + (i,), initial) for i, v in enumerate(value)]
+        seen: dict[str, int] = {}
+        for i, v in enumerate(out):
+            name = v["name"] if v is not _BAD else _BAD
+            if isinstance(name, str):
+                if name in seen:
+                    self.add(path + (i, "name"), f"vessel name {name!r} is already used by "
+                             f"vessels[{seen[name]}]", "a unique vessel name")
+                else:
+                    seen[name] = i
+        return out
+
+    def vessel(self, value, path, initial):
+        m = self.mapping(value, path, _VESSEL_KEYS, _VESSEL_REQUIRED,
+                         what="a mapping with the keys " + ", ".join(_VESSEL_KEYS))
+        if m is None:
+            return _BAD
+        v = {
+            "name": self.text(m, "name", path),
+            "from": self.text(m, "from", path),
+            "to": self.text(m, "to", path),
+            "length": self.param(m, "length", path, _LENGTH),
+            "radius": self.radius(m.get("radius"), path + ("radius",)),
+            "wall": self.wall(m.get("wall"), path + ("wall",)),
+            "cells": self.param(m, "cells", path, _CELLS),
+        }
+        v["catheter"] = None
+        if m.get("catheter") is not None:
+            cm = self.mapping(m["catheter"], path + ("catheter",), tuple(_CATHETER), ("radius",))
+            v["catheter"] = _BAD if cm is None else self.params(cm, path + ("catheter",),
+                                                                _CATHETER)
+        init_spec = {k: Param("number", p.doc, unit=p.unit,
+                              default=initial[k] if initial[k] is not _BAD else 0.0)
+                     for k, p in _INITIAL.items()}
+        v["initial"] = {k: p.default for k, p in init_spec.items()}
+        if m.get("initial") is not None:
+            im = self.mapping(m["initial"], path + ("initial",), tuple(_INITIAL))
+            if im is not None:
+                v["initial"] = self.params(im, path + ("initial",), init_spec)
+        v["reference_pressure"] = self.param(m, "reference_pressure", path, _REF_PRESSURE)
+        v["friction"] = None
+        if m.get("friction") is not None:
+            fm = self.mapping(m["friction"], path + ("friction",), tuple(_FRICTION),
+                              ("profile",), describe={"profile": _FRICTION["profile"].allowed()})
+            v["friction"] = _BAD if fm is None else self.params(fm, path + ("friction",),
+                                                                _FRICTION)
+        self.catheter_fits(v, path)
+        return v
+
+    def radius(self, value, path):
+        if value is None:
+            return _BAD  # reported as missing
+        if isinstance(value, Mapping):
+            keys = ("proximal", "distal")
+            m = self.mapping(value, path, keys, keys,
+                             describe={k: _RADIUS.allowed() for k in keys})
+            r = {k: self.param(m, k, path, _RADIUS) for k in keys}
+            return _BAD if _BAD in r.values() else r
+        r = self.param({"radius": value}, "radius", path[:-1], _RADIUS, _DESCRIBE["radius"])
+        return _BAD if r is _BAD else {"proximal": r, "distal": r}
+
+    def wall(self, value, path):
+        if value is None:
+            return _BAD  # reported as missing
+        m = self.mapping(value, path, tuple(_WALL), what=_WALL_ALLOWED)
+        if m is None:
+            return _BAD
+        given = [k for k in _WALL if m.get(k) is not None]
+        if "beta" in given and len(given) > 1:
+            self.add(path, "give either beta or young_modulus and thickness, not both",
+                     _WALL_ALLOWED)
+            return _BAD
+        if not given:
+            self.add(path, "needs beta or young_modulus and thickness", _WALL_ALLOWED)
+            return _BAD
+        need = ["beta"] if given == ["beta"] else ["young_modulus", "thickness"]
+        ok = True
+        for k in need:
+            if k not in given:
+                other = next(g for g in given if g != k)
+                self.add(path + (k,), f"missing required key {k!r} ({other} is given)",
+                         _WALL_ALLOWED)
+                ok = False
+        out = {k: self.param(m, k, path, _WALL[k]) for k in need if k in given}
+        return out if ok and _BAD not in out.values() else _BAD
+
+    def catheter_fits(self, v, path):
+        cath, radius = v["catheter"], v["radius"]
+        if cath in (None, _BAD) or radius is _BAD or cath["radius"] is _BAD:
+            return
+        rc = cath["radius"]
+        too_wide = [f"{end} {r:g}" for end, r in radius.items() if rc >= r]
+        if too_wide:
+            smallest = min(radius.values())
+            self.add(path + ("catheter", "radius"),
+                     f"the catheter (radius {rc:g}) does not fit into the vessel: its radius "
+                     f"must be smaller than the vessel radius ({', '.join(too_wide)})",
+                     f"a catheter radius >= 0 and < {smallest:g} [length]")
+
+    # -- nodes -------------------------------------------------------------------
+    def nodes(self, value):
+        path = ("nodes",)
+        if value is None:
+            return _BAD  # reported as missing
+        if not isinstance(value, Mapping):
+            self.add(path, f"must be a mapping of node names, got {_kind_name(value)}",
+                     _DESCRIBE["nodes"])
+            return _BAD
+        if not value:
+            self.add(path, "needs at least one node", _DESCRIBE["nodes"])
+            return _BAD
+        from ..nodes import node_types
+
+        types = node_types()
+        out = {}
+        for name, spec in value.items():
+            if not isinstance(name, str) or not name.strip():
+                self.add(path + (name,), f"a node name must be a non-empty string, got "
+                         f"{_kind_name(name)}", "a string")
+                continue
+            out[name] = self.node(name, spec, path + (name,), types)
+        return out
+
+    def node(self, name, spec, path, types):
+        registered = ", ".join(sorted(types))
+        if not isinstance(spec, Mapping):
+            self.add(path, f"node {name!r} must be a mapping with a 'type', got "
+                     f"{_kind_name(spec)}", f"{{type: T, ...}} with T one of {registered}")
+            return {"type": _BAD, "params": {}}
+        t = spec.get("type")
+        if t is None:
+            msg = "missing required key 'type'" if "type" not in spec else "'type' has no value"
+            self.add(path + ("type",), msg, f"a registered node type: {registered}")
+            return {"type": _BAD, "params": {}}
+        if not isinstance(t, str) or t not in types:
+            what = repr(t) if isinstance(t, str) else _kind_name(t)
+            self.add(path + ("type",), f"unknown node type {what}{_hint(t, types)}",
+                     f"registered node types: {registered}")
+            return {"type": _BAD, "params": {}}
+        cls = types[t]
+        declared = dict(cls.parameters)
+        if declared:
+            allowed = (f"parameters of {t!r}: "
+                       + "; ".join(f"{k} ({p.allowed()})" for k, p in declared.items()))
+        else:
+            allowed = f"node type {t!r} takes no parameters"
+        for key in spec:
+            if key != "type" and key not in declared:
+                self.add(path + (key,), f"unknown parameter {key!r} of node type {t!r}"
+                         f"{_hint(key, declared)}", allowed)
+        params = {}
+        for key, p in declared.items():
+            value = spec.get(key)
+            if value is None:
+                if p.required:
+                    self.add(path + (key,), f"missing required parameter {key!r} of node type "
+                             f"{t!r}", p.allowed())
+                    params[key] = _BAD
+                    continue
+                value = p.default
+                if value is None or p.kind != "signal":
+                    params[key] = value
+                    continue
+            if p.kind == "signal":
+                params[key] = self.signal(value, path + (key,))
+            else:
+                params[key] = self.param(spec, key, path, p)
+        return {"type": t, "params": params}
+
+    def signal(self, value, path):
+        from ..signals import parse_signal
+
+        try:
+            return parse_signal(value, base_dir=self.base_dir, path=format_path(path),
+                                file=self.file, line=_nearest_line(self.lines, path))
+        except ConfigError as exc:
+            self.problems.extend(exc.problems)
+            return _BAD
+
+    # -- run -----------------------------------------------------------------------
+    def run(self, value, vessels):
+        path = ("run",)
+        out = {"t_end": None, "save_at": [], "probes": []}
+        if value is None:
+            return out
+        m = self.mapping(value, path, _RUN_KEYS)
+        if m is None:
+            return out
+        out["t_end"] = self.param(m, "t_end", path, _T_END)
+        save = m.get("save_at")
+        if save is not None:
+            out["save_at"] = self.save_at(save, path + ("save_at",))
+        probes = m.get("probes")
+        if probes is not None:
+            out["probes"] = self.probes(probes, path + ("probes",), vessels)
+        return out
+
+    def save_at(self, value, path):
+        if not _is_list(value):
+            self.add(path, f"must be a list of times, got {_kind_name(value)}",
+                     "a list of increasing times >= 0 [time]")
+            return _BAD
+        times = [self.param({"t": t}, "t", path + (i,), _SAVE_AT) for i, t in
+                 enumerate(value)]
+        for i in range(1, len(times)):
+            a, b = times[i - 1], times[i]
+            if a is not _BAD and b is not _BAD and not b > a:
+                self.add(path + (i,), f"save times must increase: {b:g} follows {a:g}",
+                         "a list of increasing times >= 0 [time]")
+        return times
+
+    def probes(self, value, path, vessels):
+        if not _is_list(value):
+            self.add(path, f"must be a list of probes, got {_kind_name(value)}",
+                     "a list of {vessel: NAME, position: x}")
+            return _BAD
+        lengths = {}
+        if vessels is not _BAD:
+            lengths = {v["name"]: v["length"] for v in vessels
+                       if v is not _BAD and isinstance(v["name"], str)}
+        out = []
+        for i, probe in enumerate(value):
+            p = path + (i,)
+            m = self.mapping(probe, p, _PROBE_KEYS, _PROBE_KEYS)
+            if m is None:
+                out.append(_BAD)
+                continue
+            vessel = self.text(m, "vessel", p)
+            position = self.param(m, "position", p, _num("probe position", "length"),
+                                  _DESCRIBE["position"])
+            if isinstance(vessel, str) and vessels is not _BAD and vessel not in lengths:
+                self.add(p + ("vessel",), f"no vessel is called {vessel!r}"
+                         f"{_hint(vessel, lengths)}",
+                         "a vessel name: " + ", ".join(map(str, lengths)))
+                vessel = _BAD
+            length = lengths.get(vessel, _BAD) if isinstance(vessel, str) else _BAD
+            if position is not _BAD and length is not _BAD and not 0 <= position <= length:
+                self.add(p + ("position",), f"position {position:g} is outside vessel "
+                         f"{vessel!r}", f"a number within [0, {length:g}] [length]")
+                position = _BAD
+            out.append({"vessel": vessel, "position": position})
+        return out
+
+    # -- topology --------------------------------------------------------------------
+    def topology(self, vessels, nodes):
+        import networkx as nx
+
+        declared = list(nodes)
+        ends: dict[str, list] = {n: [] for n in declared}
+        graph = nx.Graph()
+        edges = []  # (vessel label, from, to)
+        from ..nodes import EndInfo
+
+        for i, v in enumerate(vessels):
+            if v is _BAD:
+                continue
+            label = v["name"] if isinstance(v["name"], str) else f"vessels[{i}]"
+            src, dst = v["from"], v["to"]
+            for key, node, verb in (("from", src, "starts"), ("to", dst, "ends")):
+                if isinstance(node, str) and node not in ends:
+                    self.add(("vessels", i, key), f"vessel {label!r} {verb} at the undeclared "
+                             f"node {node!r}{_hint(node, declared)}",
+                             "declared nodes: " + ", ".join(declared))
+            if isinstance(src, str) and src == dst:
+                self.add(("vessels", i, "to"), f"vessel {label!r} starts and ends at the same "
+                         f"node {src!r}", "a vessel joins two different nodes")
+            cath = v["catheter"] is not None
+            if isinstance(src, str) and src in ends:
+                ends[src].append(EndInfo(label, +1, cath))
+            if isinstance(dst, str) and dst in ends:
+                ends[dst].append(EndInfo(label, -1, cath))
+            if isinstance(src, str) and isinstance(dst, str):
+                graph.add_edge(src, dst)
+                edges.append((label, src, dst))
+
+        for name, spec in nodes.items():
+            path = ("nodes", name)
+            node_ends = ends[name]
+            if not node_ends:
+                self.add(path, f"node {name!r} is not connected to any vessel",
+                         "every node is the 'from' or 'to' of at least one vessel")
+                continue
+            if spec["type"] is _BAD:
+                continue
+            from ..nodes import node_type
+
+            cls = node_type(spec["type"])
+            if not cls.accepts(len(node_ends)):
+                listing = ", ".join(f"{e.vessel} ({'start' if e.orientation > 0 else 'end'})"
+                                    for e in node_ends)
+                n = len(node_ends)
+                self.add(path, f"node {name!r} of type {spec['type']!r} has {n} vessel "
+                         f"end{'s' if n != 1 else ''}: {listing}",
+                         f"a {spec['type']!r} node takes {cls.ends_allowed()}")
+                continue
+            for msg in cls.check_ends(cls.arrange_ends(list(node_ends))):
+                self.add(path, f"node {name!r}: {msg}")
+
+        if graph.number_of_nodes() and nx.number_connected_components(graph) > 1:
+            parts = []
+            for comp in nx.connected_components(graph):
+                parts.append([lab for lab, s, _ in edges if s in comp])
+            parts.sort(key=lambda part: [e[0] for e in edges].index(part[0]))
+            listing = "; ".join("[" + ", ".join(p) + "]" for p in parts)
+            self.add(("vessels",), f"the network is not connected; its {len(parts)} separate "
+                     f"parts have the vessels {listing}",
+                     "a single connected network (every vessel reachable from every other)")
+
+
+# --------------------------------------------------------------------------- API
+
+def _contains_bad(obj) -> bool:
+    if obj is _BAD:
+        return True
+    if isinstance(obj, dict):
+        return any(_contains_bad(v) for v in obj.values())
+    if isinstance(obj, list):
+        return any(_contains_bad(v) for v in obj)
+    return False
+
+
+def load_document(source, *, base_dir=None) -> Document:
+    """Read and validate a network description.
+
+    Parameters
+    ----------
+    source : str, os.PathLike, mapping or Document
+        Path of a YAML file, or a mapping of the same shape (Python input,
+        without line numbers; problems name the file ``<mapping>``).  A
+        :class:`Document` is returned unchanged.
+    base_dir : str or path-like, optional
+        Folder for relative paths in the description; default the file's
+        folder (the current directory for a mapping).
+
+    Returns
+    -------
+    Document
+
+    Raises
+    ------
+    ConfigError
+        Listing every problem found (duplicate keys, unknown and missing
+        keys, wrong types and values, node types and parameters, topology),
+        sorted by line; or if the file cannot be read or is not valid YAML.
+    """
+    if isinstance(source, Document):
+        return source
+    problems: list[Problem] = []
+    if isinstance(source, Mapping):
+        file, shown, lines, raw = None, MAPPING_FILE, {}, source
+        folder = Path(base_dir) if base_dir is not None else Path.cwd()
+    elif isinstance(source, (str, os.PathLike)):
+        file = shown = os.fspath(source)
+        try:
+            text = Path(file).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            reason = getattr(exc, "strerror", None) or str(exc)
+            raise ConfigError([Problem("", f"cannot read the network file: {reason}",
+                                       "a readable UTF-8 YAML file", file)]) from None
+        folder = Path(base_dir) if base_dir is not None else Path(file).absolute().parent
+        raw, lines = load_located(text, file, problems=problems)
+    else:
+        raise TypeError(f"load_document needs a file path or a mapping, not "
+                        f"{type(source).__name__}")
+    checker = _Checker(shown, lines, folder, problems)
+    data = checker.document(raw)
+    if problems or data is None or _contains_bad(data):
+        if not problems:  # pragma: no cover - every _BAD comes with a problem
+            problems.append(Problem("", "invalid network description", "", shown))
+        problems.sort(key=lambda p: (p.line is None, p.line or 0))
+        raise ConfigError(problems)
+    return Document(data=data, file=file, base_dir=folder, lines=dict(lines))
+
+
+def network_ends(data) -> dict[str, list]:
+    """The vessel ends at every node, in the order of its type's ``arrange_ends``.
+
+    Parameters
+    ----------
+    data : dict or Document
+        A validated description (:attr:`Document.data`).
+
+    Returns
+    -------
+    dict
+        Node name -> list of :class:`vesselnet.nodes.EndInfo`; within a node,
+        ends first follow the order of the vessels (a vessel's start before
+        its end), then the node type may reorder them.
+    """
+    from ..nodes import EndInfo, node_type
+
+    if isinstance(data, Document):
+        data = data.data
+    ends: dict[str, list] = {name: [] for name in data["nodes"]}
+    for v in data["vessels"]:
+        cath = v.get("catheter") is not None
+        ends[v["from"]].append(EndInfo(v["name"], +1, cath))
+        ends[v["to"]].append(EndInfo(v["name"], -1, cath))
+    return {name: node_type(spec["type"]).arrange_ends(ends[name])
+            for name, spec in data["nodes"].items()}

@@ -1,0 +1,95 @@
+r"""The per-vessel model: tube law, wave speed and physical flux.
+
+A vessel carries the paper's system (5) in the conservative variables
+``(A, u)`` -- net section area and mean axial velocity -- and, if a catheter is
+inserted, the catheter velocity ``w`` (inviscid Burgers):
+
+.. math::
+
+    A_t + (A u)_x = 0, \qquad
+    u_t + \left(\tfrac12 u^2 + p/\rho\right)_x = 0, \qquad
+    w_t + \left(\tfrac12 w^2\right)_x = 0,
+
+with the tube law :math:`p = p_{ext} + \beta(\sqrt{A + A_c} - \sqrt{A_0})`
+(paper eq. (3)).  Every formula here works element-wise on floats and on numpy
+arrays alike, and is the single implementation used by the scheme, the node
+conditions and the post-processing.  Units are those of the network (e.g. CGS:
+cm, g, s, dyne/cm^2); nothing here converts.
+
+>>> import math
+>>> A0 = math.pi * 0.25; beta = beta_from_wall(3e6, 0.05, A0)
+>>> float(pressure(A0, A0, beta, 0.0, 0.0))
+0.0
+>>> round(float(wave_speed(A0, beta, 0.0, 1.0)), 3)
+387.298
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "beta_from_wall",
+    "pressure",
+    "area_from_pressure",
+    "wave_speed",
+    "energy_flux",
+]
+
+
+def beta_from_wall(young_modulus, thickness, A0):
+    r"""Wall stiffness :math:`\beta = E h_0 \sqrt{\pi} / A_0`.
+
+    Parameters
+    ----------
+    young_modulus : float or ndarray
+        Young's modulus ``E`` [pressure].
+    thickness : float or ndarray
+        Wall thickness ``h0`` [length].
+    A0 : float or ndarray
+        Reference (gross) section area [length^2].
+
+    Returns
+    -------
+    float or ndarray
+        ``beta`` [pressure / length].
+    """
+    return young_modulus * thickness * np.sqrt(np.pi) / A0
+
+
+def pressure(A, A0, beta, A_c, p_ext):
+    r"""Tube law :math:`p = p_{ext} + \beta (\sqrt{A + A_c} - \sqrt{A_0})` [pressure].
+
+    Parameters
+    ----------
+    A : float or ndarray
+        Net section area (gross area minus catheter area) [length^2].
+    A0 : float or ndarray
+        Reference gross area at ``p = p_ext`` [length^2].
+    beta : float or ndarray
+        Wall stiffness [pressure / length].
+    A_c : float or ndarray
+        Catheter section area, 0 without catheter [length^2].
+    p_ext : float or ndarray
+        External (reference) pressure [pressure].
+    """
+    return p_ext + beta * (np.sqrt(A + A_c) - np.sqrt(A0))
+
+
+def area_from_pressure(p, A0, beta, A_c, p_ext):
+    """Net area at pressure ``p``: the inverse of :func:`pressure` [length^2]."""
+    root = np.sqrt(A0) + (p - p_ext) / beta
+    return root * root - A_c
+
+
+def wave_speed(A, beta, A_c, rho):
+    r"""Pulse wave speed :math:`c = \sqrt{\beta A / (2 \rho \sqrt{A + A_c})}` [length/time].
+
+    This is paper eq. (20): ``c = sqrt(beta / (2 rho)) sqrt(A) / (A + A_c)**(1/4)``.
+    """
+    return np.sqrt(beta * A / (2.0 * rho * np.sqrt(A + A_c)))
+
+
+def energy_flux(u, p, rho):
+    r"""Flux of the velocity equation, :math:`u^2/2 + p/\rho` [length^2/time^2]."""
+    return 0.5 * u * u + p / rho

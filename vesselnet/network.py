@@ -1,0 +1,225 @@
+"""The network: vessels (graph edges), nodes with their conditions, and the run set-up.
+
+A :class:`Network` is immutable.  It is built from a validated document
+(:func:`vesselnet.io.document.load_document`) by :func:`load_network`; the
+simulation state lives elsewhere (:mod:`vesselnet.layout`, :mod:`vesselnet.simulation`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any, Mapping
+
+import networkx as nx
+import numpy as np
+
+from . import model
+from .nodes.base import EndInfo, NodeCondition, node_type
+
+__all__ = ["Blood", "Catheter", "Vessel", "Node", "Network", "load_network"]
+
+
+@dataclass(frozen=True)
+class Blood:
+    """Blood properties: ``density`` [mass/length^3], ``viscosity`` [mass/(length time)]."""
+
+    density: float
+    viscosity: float = 0.0
+
+
+@dataclass(frozen=True)
+class Catheter:
+    """A catheter inside a vessel: ``radius`` [length] (0 allowed), initial ``velocity`` [length/time]."""
+
+    radius: float
+    velocity: float = 0.0
+
+    @property
+    def area(self) -> float:
+        """Catheter section area ``A_c = pi r_c^2`` [length^2]."""
+        return float(np.pi * self.radius**2)
+
+
+@dataclass(frozen=True)
+class Vessel:
+    """One vessel: an edge ``source -> target`` of the network graph.
+
+    The vessel coordinate ``x`` runs from 0 at ``source`` to ``length`` at
+    ``target``; it is divided into ``cells`` equal cells.
+
+    Attributes
+    ----------
+    radius : (float, float)
+        Reference radius at the source and target end [length]; linear taper
+        in between.  ``A0 = pi r^2`` is the gross area at ``p = reference_pressure``.
+    wall : dict
+        ``{"young_modulus": E, "thickness": h0}`` or ``{"beta": beta}``.
+    initial : dict
+        ``{"pressure": p, "velocity": u}``: initial pressure fixes the net area
+        through the tube law.
+    friction_profile : float or None
+        Velocity-profile parameter ``zeta`` of the friction ``-K_R u / A``.
+    """
+
+    name: str
+    source: str
+    target: str
+    length: float
+    radius: tuple[float, float]
+    wall: Mapping[str, float]
+    cells: int
+    catheter: Catheter | None = None
+    initial: Mapping[str, float] = field(default_factory=lambda: {"pressure": 0.0, "velocity": 0.0})
+    reference_pressure: float = 0.0
+    friction_profile: float | None = None
+
+    @property
+    def dx(self) -> float:
+        """Cell width [length]."""
+        return self.length / self.cells
+
+    def cell_centres(self) -> np.ndarray:
+        """Cell centres from 0 at the ``source`` node [length]."""
+        return (np.arange(self.cells) + 0.5) * self.dx
+
+    def reference_area(self) -> np.ndarray:
+        """Per-cell reference gross area ``A0`` (linear taper of the radius) [length^2]."""
+        r0, r1 = self.radius
+        r = r0 + (r1 - r0) * self.cell_centres() / self.length
+        return np.pi * r * r
+
+    def stiffness(self) -> np.ndarray:
+        """Per-cell wall stiffness ``beta`` [pressure/length]."""
+        A0 = self.reference_area()
+        if "beta" in self.wall:
+            return np.full(self.cells, float(self.wall["beta"]))
+        return model.beta_from_wall(self.wall["young_modulus"], self.wall["thickness"], A0)
+
+    @property
+    def catheter_area(self) -> float:
+        return 0.0 if self.catheter is None else self.catheter.area
+
+
+@dataclass(frozen=True)
+class Node:
+    """A node: its condition type, validated parameters and vessel ends."""
+
+    name: str
+    type: str
+    params: Mapping[str, Any]
+    ends: tuple[EndInfo, ...]
+
+    @property
+    def condition(self) -> type[NodeCondition]:
+        return node_type(self.type)
+
+
+@dataclass(frozen=True)
+class Network:
+    """A vessel network with its node conditions and its run set-up.
+
+    Attributes
+    ----------
+    vessels : tuple of Vessel
+        In file order; this is also the order of the flat cell layout.
+    nodes : dict of str to Node
+    solver : dict
+        ``{"order": 1, "cfl": 0.9, ...}``.
+    run : dict
+        ``{"t_end": float or None, "save_at": [...], "probes": [...]}``.
+    """
+
+    name: str
+    units: str
+    blood: Blood
+    vessels: tuple[Vessel, ...]
+    nodes: Mapping[str, Node]
+    solver: Mapping[str, Any]
+    run: Mapping[str, Any]
+    description: str = ""
+    source: str | None = None
+
+    @cached_property
+    def graph(self) -> nx.MultiDiGraph:
+        """The network as a networkx ``MultiDiGraph`` (edge key = vessel name)."""
+        g = nx.MultiDiGraph(name=self.name)
+        for n in self.nodes.values():
+            g.add_node(n.name, type=n.type, params=dict(n.params))
+        for v in self.vessels:
+            g.add_edge(v.source, v.target, key=v.name, vessel=v)
+        return g
+
+    @cached_property
+    def _by_name(self) -> dict[str, Vessel]:
+        return {v.name: v for v in self.vessels}
+
+    def vessel(self, name: str) -> Vessel:
+        """The vessel called ``name`` (``KeyError`` lists the vessel names)."""
+        try:
+            return self._by_name[name]
+        except KeyError:
+            raise KeyError(f"no vessel {name!r}; vessels: {', '.join(self._by_name)}") from None
+
+    @property
+    def cells(self) -> int:
+        """Total number of cells."""
+        return sum(v.cells for v in self.vessels)
+
+    def summary(self) -> str:
+        """A few lines describing the network (used by ``vesselnet check``)."""
+        types: dict[str, int] = {}
+        for n in self.nodes.values():
+            types[n.type] = types.get(n.type, 0) + 1
+        cath = [v.name for v in self.vessels if v.catheter is not None]
+        lines = [
+            f"network {self.name!r} ({self.units}): {len(self.vessels)} vessels, "
+            f"{len(self.nodes)} nodes, {self.cells} cells",
+            "node types: " + ", ".join(f"{k} x{n}" for k, n in sorted(types.items())),
+            f"catheterised vessels: {', '.join(cath) if cath else 'none'}",
+            f"solver: order {self.solver['order']}, cfl {self.solver['cfl']}",
+            f"run: t_end {self.run.get('t_end')}, save_at {list(self.run.get('save_at', []))}",
+        ]
+        return "\n".join(lines)
+
+    @classmethod
+    def from_document(cls, doc) -> "Network":
+        """Build from a validated :class:`vesselnet.io.document.Document`."""
+        from .io.document import network_ends
+
+        d = doc.data
+        vessels = []
+        for v in d["vessels"]:
+            cath = v.get("catheter")
+            fric = v.get("friction")
+            vessels.append(Vessel(
+                name=v["name"], source=v["from"], target=v["to"], length=float(v["length"]),
+                radius=(float(v["radius"]["proximal"]), float(v["radius"]["distal"])),
+                wall=dict(v["wall"]), cells=int(v["cells"]),
+                catheter=None if cath is None else Catheter(float(cath["radius"]),
+                                                           float(cath["velocity"])),
+                initial=dict(v["initial"]), reference_pressure=float(v["reference_pressure"]),
+                friction_profile=None if fric is None else float(fric["profile"]),
+            ))
+        ends = network_ends(d)
+        nodes = {name: Node(name, spec["type"], dict(spec["params"]), tuple(ends[name]))
+                 for name, spec in d["nodes"].items()}
+        return cls(name=d["name"], units=d["units"], description=d.get("description", ""),
+                   blood=Blood(float(d["blood"]["density"]), float(d["blood"]["viscosity"])),
+                   vessels=tuple(vessels), nodes=nodes, solver=dict(d["solver"]),
+                   run=dict(d["run"]), source=doc.file)
+
+
+def load_network(path_or_mapping: str | Path | Mapping) -> Network:
+    """Load and validate a network from a YAML file or a mapping of the same shape.
+
+    Raises
+    ------
+    vesselnet.ConfigError
+        With every problem of the description, each located as
+        ``file:line: path: problem; what is allowed``.
+    """
+    from .io.document import load_document
+
+    return Network.from_document(load_document(path_or_mapping))

@@ -1,0 +1,124 @@
+"""Simulation results: saved snapshots, probes and run statistics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping
+
+import numpy as np
+
+from . import model
+from .layout import Layout
+from .network import Network
+
+__all__ = ["Result", "QUANTITIES"]
+
+#: Quantities available per cell, with their dimension.
+QUANTITIES = {
+    "A": "area",          # net section area
+    "u": "velocity",      # mean blood velocity
+    "Q": "flow",          # blood flow A u
+    "p": "pressure",      # pressure from the tube law
+    "w": "velocity",      # catheter velocity (0 outside catheterised vessels)
+    "A_gross": "area",    # vessel section area A + A_c
+    "Q_gross": "flow",    # gross flow A u + A_c w
+}
+
+
+def derive(quantity: str, A, u, w, A0, beta, A_c, p_ext):
+    """One quantity of :data:`QUANTITIES` from the state; the single place they are defined."""
+    if quantity == "A":
+        return A
+    if quantity == "u":
+        return u
+    if quantity == "w":
+        return w
+    if quantity == "Q":
+        return A * u
+    if quantity == "p":
+        return model.pressure(A, A0, beta, A_c, p_ext)
+    if quantity == "A_gross":
+        return A + A_c
+    if quantity == "Q_gross":
+        return A * u + A_c * w
+    raise KeyError(f"unknown quantity {quantity!r}; available: {', '.join(QUANTITIES)}")
+
+
+@dataclass
+class Result:
+    """What a run produced.
+
+    Attributes
+    ----------
+    network : Network
+    times : ndarray
+        Saved times [time]: 0, the save times and the end time (up to the last
+        good time if the run failed).
+    states : ndarray, shape (len(times), 3, cells)
+        Saved flat states ``(A, u, w)``.
+    stats : dict
+        ``steps``, ``cells``, ``wall_time`` [s], ``cell_updates_per_second``,
+        ``t_end`` reached, ``lambda_max``.
+    node_state : dict
+        Lumped node state per saved time: ``{"node.var": ndarray(len(times))}``.
+    probes : dict
+        ``(vessel, position) -> (times, {"A": ..., "u": ..., "w": ...})``.
+    """
+
+    network: Network
+    layout: Layout
+    times: np.ndarray
+    states: np.ndarray
+    stats: dict
+    node_state: Mapping[str, np.ndarray] = field(default_factory=dict)
+    probes: Mapping[tuple[str, float], tuple[np.ndarray, dict]] = field(default_factory=dict)
+
+    def x(self, vessel: str) -> np.ndarray:
+        """Cell centres of ``vessel``, 0 at its ``from`` node [length]."""
+        return self.network.vessel(vessel).cell_centres()
+
+    def field(self, vessel: str, quantity: str) -> np.ndarray:
+        """``quantity`` in every cell of ``vessel`` at every saved time, shape ``(times, cells)``.
+
+        Quantities: ``A, u, Q, p, w, A_gross, Q_gross`` (see :data:`QUANTITIES`).
+        """
+        s = self.layout.block(vessel)
+        lay = self.layout
+        A, u, w = (self.states[:, k, s] for k in range(3))
+        return derive(quantity, A, u, w, lay.A0[s], lay.beta[s], lay.A_c[s], lay.p_ext[s])
+
+    def probe(self, vessel: str, position: float, quantity: str):
+        """Time series of ``quantity`` at ``position`` [length] along ``vessel``.
+
+        Returns ``(times, values)``.  A probe declared in ``run.probes`` is
+        recorded every step; any other position is interpolated linearly
+        between cell centres from the saved snapshots.
+        """
+        lay = self.layout
+        key = (vessel, float(position))
+        s = lay.block(vessel)
+        i0, i1, wt = _neighbours(self.network.vessel(vessel), position)
+        params = [np.array([arr[s][i0], arr[s][i1]]) for arr in (lay.A0, lay.beta, lay.A_c, lay.p_ext)]
+        if key in self.probes:
+            times, raw = self.probes[key]
+            A, u, w = raw["A"], raw["u"], raw["w"]  # shape (steps, 2)
+        else:
+            times = self.times
+            A, u, w = (self.states[:, k, s][:, [i0, i1]] for k in range(3))
+        vals = derive(quantity, A, u, w, *params)
+        return times, (1.0 - wt) * vals[:, 0] + wt * vals[:, 1]
+
+    def at(self, time: float) -> int:
+        """Index of the saved time closest to ``time``."""
+        return int(np.argmin(np.abs(self.times - time)))
+
+
+def _neighbours(vessel, position: float):
+    """Cells around ``position`` and the linear weight of the second one."""
+    if not 0.0 <= position <= vessel.length:
+        raise ValueError(f"position {position} outside vessel {vessel.name!r} [0, {vessel.length}]")
+    xi = position / vessel.dx - 0.5
+    i0 = int(np.clip(np.floor(xi), 0, vessel.cells - 1))
+    i1 = min(i0 + 1, vessel.cells - 1)
+    wt = float(np.clip(xi - i0, 0.0, 1.0)) if i1 != i0 else 0.0
+    return i0, i1, wt
