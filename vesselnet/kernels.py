@@ -24,6 +24,7 @@ def jit(func):
 
 pressure = jit(model.pressure)
 wave_speed = jit(model.wave_speed)
+area_from_pressure = jit(model.area_from_pressure)
 energy_flux = jit(model.energy_flux)
 
 
@@ -116,3 +117,105 @@ def scatter(FL, FR, cell, orientation, F_A, F_u, H):
                 FR[0, i] = F_A[j, k]
                 FR[1, i] = F_u[j, k]
                 FR[2, i] = H[j, k]
+
+
+@jit
+def limited_slope(dl, dr, limiter):
+    """Limited slope from the left and right differences; ``limiter`` 0: minmod, 1: MC."""
+    if dl * dr <= 0.0:
+        return 0.0
+    if limiter == 0:
+        return dl if abs(dl) < abs(dr) else dr
+    s = 1.0 if dl > 0.0 else -1.0
+    return s * min(2.0 * abs(dl), 2.0 * abs(dr), 0.5 * abs(dl + dr))
+
+
+@jit
+def reconstruct(U, A0, beta, A_c, p_ext, first, last, limiter, UL, UR):
+    """MUSCL face values of ``(A, u, w)`` from limited slopes of ``(p, u, w)``.
+
+    Pressure is reconstructed instead of area so that a state at rest (uniform
+    pressure, any taper or property jump) stays exactly at rest.  Cells at a
+    vessel end use the one-sided difference towards the interior (so that node
+    conditions get second-order traces); a face area that would not be positive
+    falls back to the cell average.
+    """
+    n = U.shape[1]
+    for i in range(n):
+        p = pressure(U[0, i], A0[i], beta[i], A_c[i], p_ext[i])
+        for k in range(3):
+            q = p if k == 0 else U[k, i]
+            if first[i] and last[i]:
+                s = 0.0
+            elif first[i] or last[i]:
+                j = i + 1 if first[i] else i - 1
+                qj = pressure(U[0, j], A0[j], beta[j], A_c[j], p_ext[j]) if k == 0 else U[k, j]
+                s = (qj - q) if first[i] else (q - qj)
+            else:
+                if k == 0:
+                    ql = pressure(U[0, i - 1], A0[i - 1], beta[i - 1], A_c[i - 1], p_ext[i - 1])
+                    qr = pressure(U[0, i + 1], A0[i + 1], beta[i + 1], A_c[i + 1], p_ext[i + 1])
+                else:
+                    ql = U[k, i - 1]
+                    qr = U[k, i + 1]
+                s = limited_slope(q - ql, qr - q, limiter)
+            if k == 0:
+                aL = area_from_pressure(p - 0.5 * s, A0[i], beta[i], A_c[i], p_ext[i])
+                aR = area_from_pressure(p + 0.5 * s, A0[i], beta[i], A_c[i], p_ext[i])
+                if aL > 0.0 and aR > 0.0:
+                    UL[0, i] = aL
+                    UR[0, i] = aR
+                else:
+                    UL[0, i] = U[0, i]
+                    UR[0, i] = U[0, i]
+            else:
+                UL[k, i] = q - 0.5 * s
+                UR[k, i] = q + 0.5 * s
+
+
+@jit
+def _physical(U, A0, beta, A_c, p_ext, rho, p, f):
+    for i in range(U.shape[1]):
+        p[i] = pressure(U[0, i], A0[i], beta[i], A_c[i], p_ext[i])
+        f[0, i] = U[0, i] * U[1, i]
+        f[1, i] = energy_flux(U[1, i], p[i], rho)
+        f[2, i] = 0.5 * U[2, i] * U[2, i]
+
+
+@jit
+def face_fluxes(UL, UR, A0, beta, A_c, p_ext, rho, lam, pL, pR, fL, fR, FL, FR):
+    """Central fluxes between the right face of cell ``j`` and the left face of ``j+1``.
+
+    Also fills the physical fluxes ``fL, fR`` and pressures ``pL, pR`` of the
+    face values (the traces handed to node conditions).
+    """
+    _physical(UL, A0, beta, A_c, p_ext, rho, pL, fL)
+    _physical(UR, A0, beta, A_c, p_ext, rho, pR, fR)
+    h = 0.5 * lam
+    for i in range(UL.shape[1] - 1):
+        for k in range(3):
+            F = 0.5 * (fR[k, i] + fL[k, i + 1]) - h * (UL[k, i + 1] - UR[k, i])
+            FR[k, i] = F
+            FL[k, i + 1] = F
+
+
+@jit
+def gather_faces(UL, UR, fL, fR, pL, pR, cell, orientation, out):
+    """Traces at node ends: left-face values at vessel starts, right-face values at ends."""
+    for j in range(cell.shape[0]):
+        for k in range(cell.shape[1]):
+            i = cell[j, k]
+            if orientation[j, k] > 0:
+                out[0, j, k] = UL[0, i]
+                out[1, j, k] = UL[1, i]
+                out[2, j, k] = UL[2, i]
+                out[3, j, k] = fL[0, i]
+                out[4, j, k] = fL[1, i]
+                out[5, j, k] = pL[i]
+            else:
+                out[0, j, k] = UR[0, i]
+                out[1, j, k] = UR[1, i]
+                out[2, j, k] = UR[2, i]
+                out[3, j, k] = fR[0, i]
+                out[4, j, k] = fR[1, i]
+                out[5, j, k] = pR[i]

@@ -145,3 +145,94 @@ class CentralScheme:
         what = message or ("non-positive area" if np.isfinite(U[:, i]).all() else "non-finite value")
         raise SimulationError(f"{what} (A={U[0, i]:.6g}, u={U[1, i]:.6g}, w={U[2, i]:.6g})",
                               where=f"vessel {vessel}", cell=cell, time=t)
+
+
+class MUSCLScheme(CentralScheme):
+    r"""Second-order relaxation central scheme: MUSCL reconstruction + Heun (SSP-RK2).
+
+    Face values come from limited slopes of ``(p, u, w)`` (pressure rather than
+    area keeps rest states exactly at rest across taper and property jumps);
+    the relaxation variables of a face are the physical fluxes of its values,
+    so node conditions receive equilibrium traces, extrapolated to the vessel
+    end and limited.  Cells next to a node use the one-sided difference towards
+    the interior, so junctions, boundaries and the catheter tip stay second
+    order for smooth flow.  Time integration is Heun's method with the
+    relaxation speed ``lam^n`` of the step start (raised for the second stage
+    if the predictor is faster); lumped node state is integrated with the same
+    two stages.
+
+    Parameters
+    ----------
+    layout : Layout
+    cfl : float
+        Courant number; 0.5 is the TVD bound of MUSCL with a forward-Euler
+        stage and therefore of Heun's method.
+    limiter : {'minmod', 'mc'}
+    """
+
+    order = 2
+    LIMITERS = {"minmod": 0, "mc": 1}
+
+    def __init__(self, layout: Layout, cfl: float = 0.5, limiter: str = "minmod"):
+        super().__init__(layout, cfl)
+        n = layout.size
+        self.limiter = self.LIMITERS[limiter]
+        self._first = np.zeros(n, dtype=np.bool_)
+        self._last = np.zeros(n, dtype=np.bool_)
+        self._first[layout.first] = True
+        self._last[layout.last] = True
+        self._UL = np.empty((3, n))
+        self._UR = np.empty((3, n))
+        self._pR = np.empty(n)
+        self._fR = np.empty((3, n))
+        self._stage = np.empty((3, n))
+
+    def face_fluxes(self, U, lam, t):
+        lay = self.layout
+        UL, UR, FL, FR = self._UL, self._UR, self._FL, self._FR
+        kernels.reconstruct(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, self._first, self._last,
+                            self.limiter, UL, UR)
+        kernels.face_fluxes(UL, UR, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho, lam,
+                            self._p, self._pR, self._f, self._fR, FL, FR)
+        for plan in self.plans:
+            kernels.gather_faces(UL, UR, self._f, self._fR, self._p, self._pR, plan.cell,
+                                 plan.orientation, plan.g)
+            F_A, F_u, H = plan.fluxes(lam, t)
+            kernels.scatter(FL, FR, plan.cell, plan.orientation, F_A, F_u, H)
+        return FL, FR
+
+    def _advance_nodes(self, lam, t, dt):
+        for plan in self.plans:
+            if plan.stateful:
+                plan.condition.advance(plan.traces(lam, t), plan.flux_A, dt)
+
+    def step(self, U, t, dt_max):
+        lam = self.speed(U)
+        if not (np.isfinite(lam) and lam > 0.0):
+            self._raise_state(U, t, "non-finite state")
+        dt = min(self.cfl * self.dx_min / lam, dt_max)
+        lay = self.layout
+        saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in self.plans]
+        # stage 1: predictor U1 = U + dt L(U)
+        U1 = self._next
+        FL, FR = self.face_fluxes(U, lam, t)
+        bad = kernels.update(U, FL, FR, self.inv_dx, lay.K_R, dt, U1)
+        if bad >= 0:
+            self._raise_state(U1, t + dt, "")
+        self._advance_nodes(lam, t, dt)
+        # stage 2: U2 = U1 + dt L(U1), then U <- (U + U2) / 2
+        lam2 = max(lam, self.speed(U1))
+        U2 = self._stage
+        FL, FR = self.face_fluxes(U1, lam2, t + dt)
+        bad = kernels.update(U1, FL, FR, self.inv_dx, lay.K_R, dt, U2)
+        if bad >= 0:
+            self._raise_state(U2, t + dt, "")
+        self._advance_nodes(lam2, t + dt, dt)
+        for plan, old in zip(self.plans, saved):
+            for k, v in old.items():
+                plan.condition.state[k][...] = 0.5 * (v + plan.condition.state[k])
+        U2 += U
+        U2 *= 0.5
+        self.check(U2, t + dt)
+        U[...] = U2
+        return dt, lam

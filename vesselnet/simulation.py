@@ -11,11 +11,11 @@ from .errors import ConfigError, Problem, SimulationError
 from .layout import Layout
 from .network import Network
 from .result import Result, _neighbours
-from .scheme import CentralScheme
+from .scheme import CentralScheme, MUSCLScheme
 
 __all__ = ["simulate", "make_scheme"]
 
-SCHEMES = {1: CentralScheme}
+SCHEMES = {1: CentralScheme, 2: MUSCLScheme}
 
 
 def make_scheme(layout: Layout, solver: dict):
@@ -26,7 +26,9 @@ def make_scheme(layout: Layout, solver: dict):
     except KeyError:
         raise ConfigError([Problem("solver.order", f"order {order} is not available",
                                    "one of " + ", ".join(map(str, SCHEMES)))]) from None
-    return cls(layout, cfl=solver.get("cfl", 0.9))
+    if order == 1:
+        return cls(layout, cfl=solver.get("cfl", 0.9))
+    return cls(layout, cfl=solver.get("cfl", 0.5), limiter=solver.get("limiter", "minmod"))
 
 
 def _save_times(t_end: float, save_at: Iterable[float]) -> np.ndarray:

@@ -368,7 +368,8 @@ class _Checker:
         }
         v["catheter"] = None
         if m.get("catheter") is not None:
-            cm = self.mapping(m["catheter"], path + ("catheter",), tuple(_CATHETER), ("radius",))
+            cm = self.mapping(m["catheter"], path + ("catheter",), tuple(_CATHETER), ("radius",),
+                              describe={"radius": _CATHETER["radius"].allowed()})
             v["catheter"] = _BAD if cm is None else self.params(cm, path + ("catheter",),
                                                                 _CATHETER)
         init_spec = {k: Param("number", p.doc, unit=p.unit,
@@ -542,8 +543,13 @@ class _Checker:
             self.add(path, f"must be a list of times, got {_kind_name(value)}",
                      "a list of increasing times >= 0 [time]")
             return _BAD
-        times = [self.param({"t": t}, "t", path + (i,), _SAVE_AT) for i, t in
-                 enumerate(value)]
+        times = []
+        for i, t in enumerate(value):
+            if t is None:
+                self.add(path + (i,), "nothing (null) is not a number", _SAVE_AT.allowed())
+                times.append(_BAD)
+            else:
+                times.append(self.param({i: t}, i, path, _SAVE_AT))
         for i in range(1, len(times)):
             a, b = times[i - 1], times[i]
             if a is not _BAD and b is not _BAD and not b > a:
@@ -602,7 +608,7 @@ class _Checker:
                 if isinstance(node, str) and node not in ends:
                     self.add(("vessels", i, key), f"vessel {label!r} {verb} at the undeclared "
                              f"node {node!r}{_hint(node, declared)}",
-                             "declared nodes: " + ", ".join(declared))
+                             "declared nodes: " + (", ".join(declared) or "none"))
             if isinstance(src, str) and src == dst:
                 self.add(("vessels", i, "to"), f"vessel {label!r} starts and ends at the same "
                          f"node {src!r}", "a vessel joins two different nodes")

@@ -4,10 +4,11 @@ Each end ``k`` has orientation ``s_k`` (+1: the vessel starts at the node,
 -1: it ends there).  Its ghost state lies on the half-Riemann lines through the
 trace, ``A^c = A + s sigma_A, v_A^c = Q + lam sigma_A`` and
 ``u^c = u + s sigma_u, v_u^c = h + lam sigma_u``; the flux of the end is
-``(v_A^c, v_u^c)``.
+``(v_A^c, v_u^c)``.  Both solvers conserve mass,
+``sum_k (-s_k) v_{A,k}^c = 0``, and are consistent (traces in equilibrium
+that satisfy the conditions give ``sigma = 0``).
 
-``pressure: static`` (solver S) imposes conservation of mass
-``sum_k (-s_k) v_{A,k}^c = 0`` and a common static pressure
+``pressure: static`` (solver S) imposes a common static pressure
 ``p_k(A_k^c) = P``.  With the tube law the mass condition is a scalar quadratic
 in ``P``, ``Qd P^2 + B P + C = 0``, solved in closed form (larger root, no
 Newton).  One closure per end makes the solver consistent:
@@ -16,10 +17,31 @@ Newton).  One closure per end makes the solver consistent:
   ``u^c = s (lam - sqrt(D))``, ``D = lam^2 - 2 lam s u + 2 v_u - 2 P / rho``;
 * ``closure: mass`` (a): ``v_A^c = A^c u^c``.
 
+``pressure: total`` (solver T, energy-consistent) imposes a common total
+pressure: in ``(A, u)`` variables ``v_u`` *is* total pressure / rho, so
+``v_{u,k}^c = H`` for all k, linear in the unknowns:
+``u_k^c = u_k + s_k (H - h_k)/lam`` and, with closure (a),
+``A_k^c = R_k^A / (u_k^c - s_k lam)``, ``v_{A,k}^c = A_k^c u_k^c``.  Writing
+``y_k = s_k u_k^c`` and ``a_k = A_k (lam - s_k u_k) > 0``, the mass condition is
+
+.. math::
+
+    G(H) = -\sum_k a_k \frac{y_k}{\lambda - y_k} = 0, \qquad
+    G'(H) = -\sum_k \frac{a_k}{(\lambda - y_k)^2} < 0,
+
+strictly decreasing (and concave) on ``H < min_k (h_k + lam (lam - s_k u_k))``
+from ``sum a_k > 0`` to ``-inf``: one root, found by Newton with a bisection
+safeguard, started from the root of ``G`` linearised at the traces,
+``H_0 = (sum_k w_k h_k - sum_k s_k Q_k) / sum_k w_k``,
+``w_k = A_k / (lam - s_k u_k)``.  Solver T always uses closure (a): its ghost
+velocity is fixed by ``v_u^c = H``, so ``closure: bernoulli`` is rejected.
+
 Loops, any orientation and catheterised vessels are allowed (the catheter
-velocity passes through transparently).  YAML::
+velocity passes through transparently).  All junctions of a batch, static
+and total, are solved in one compiled call.  YAML::
 
     bifurcation: {type: junction, pressure: static}
+    confluence: {type: junction, pressure: total}
 """
 
 from __future__ import annotations
@@ -28,22 +50,110 @@ import numpy as np
 
 from ..kernels import jit
 from ..model import area_from_pressure
+from ..errors import ConfigError, Problem
 from ..params import Param
 from .base import NodeCondition, register
 
 area = jit(area_from_pressure)
 
-__all__ = ["Junction"]
+__all__ = ["Junction", "total_pressure_node"]
+
+
+@jit
+def _total_G(H, g, orientation, j, m, lam):
+    """Mass defect ``G(H)`` of solver T at node ``j`` and its derivative ``G'(H)``."""
+    G = 0.0
+    dG = 0.0
+    for k in range(m):
+        s = orientation[j, k]
+        u = g[1, j, k]
+        a = g[0, j, k] * (lam - s * u)
+        y = s * u + (H - g[4, j, k]) / lam
+        d = lam - y
+        G -= a * y / d
+        dG -= a / (d * d)
+    return G, dG
+
+
+@jit
+def total_pressure_node(g, orientation, j, m, lam, F_A, F_u):
+    """Solver T at node ``j`` of the batch; fills ``F_A[j], F_u[j]``; returns a failure code or 0."""
+    H_max = np.inf
+    num = 0.0
+    den = 0.0
+    for k in range(m):
+        s = orientation[j, k]
+        A = g[0, j, k]
+        u = g[1, j, k]
+        if not (A > 0.0 and lam - s * u > 0.0):
+            return 4
+        H_max = min(H_max, g[4, j, k] + lam * (lam - s * u))
+        wk = A / (lam - s * u)
+        num += wk * g[4, j, k] - s * g[3, j, k]
+        den += wk
+    scale = lam * lam + abs(H_max)
+    # start: the root of G linearised at the traces, kept inside the admissible set
+    H = num / den
+    if not H < H_max:
+        H = H_max - 1e-3 * scale
+    # Newton with a bisection safeguard on the bracket [lo, hi] (G(lo) > 0 > G(hi)); G is
+    # concave and decreasing, so from the right of the root Newton converges monotonically
+    lo = -np.inf
+    hi = H_max
+    converged = False
+    for it in range(200):
+        G, dG = _total_G(H, g, orientation, j, m, lam)
+        if G == 0.0:
+            converged = True
+            break
+        if G > 0.0:
+            lo = H
+        else:
+            hi = H
+        dH = -G / dG
+        if abs(dH) <= 1e-9 * scale:
+            # Newton converges quadratically: after this step H is at round-off
+            H += dH
+            converged = True
+            break
+        Hn = H + dH
+        if not (Hn > lo and Hn < hi):
+            if lo == -np.inf:  # no left bracket yet: step left, doubling
+                Hn = H - 2.0 * max(abs(dH), 1e-6 * scale)
+            else:
+                Hn = 0.5 * (lo + hi)
+        H = Hn
+    if not converged:
+        return 5
+    for k in range(m):
+        s = orientation[j, k]
+        u = g[1, j, k]
+        y = s * u + (H - g[4, j, k]) / lam
+        Ag = g[0, j, k] * (lam - s * u) / (lam - y)
+        if not Ag > 0.0:
+            return 2
+        F_A[j, k] = Ag * s * y
+        F_u[j, k] = H
+    return 0
 
 
 @jit
 def static_junction_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
-    """Solver S for each node of the batch; ``params[:, 0]`` is 1 for closure (a), 0 for (b)."""
+    """Solvers S and T for each node of the batch.
+
+    ``params[:, 0]`` is 1 for closure (a), 0 for (b); ``params[:, 1]`` is 1 for
+    ``pressure: total`` (solver T), 0 for static (solver S).
+    """
     n, m = g.shape[1], g.shape[2]
     F_A = np.empty((n, m))
     F_u = np.empty((n, m))
     H = 0.5 * g[2] * g[2]  # the catheter velocity passes through
     for j in range(n):
+        if params[j, 1] != 0.0:
+            code = total_pressure_node(g, orientation, j, m, lam, F_A, F_u)
+            if code != 0:
+                return F_A, F_u, H, j, code
+            continue
         # mass: sum_k (a_k + b_k P)^2 = M + sum_k A_c,k, a quadratic in P
         M = 0.0
         Qd = 0.0
@@ -86,24 +196,43 @@ def static_junction_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, param
 
 @register
 class Junction(NodeCondition):
-    """Mass-conserving junction with continuous static pressure (solver S)."""
+    """Mass-conserving junction of n >= 2 ends, continuous static (S) or total (T) pressure.
+
+    See the module docstring for the equations.  ``closure`` applies to
+    ``pressure: static`` (default ``bernoulli``); ``pressure: total`` always
+    uses closure (a) and rejects an explicit ``closure: bernoulli``.
+    """
 
     type_name = "junction"
     ends = (2, None)
     parameters = {
-        "pressure": Param("choice", "which pressure is continuous across the junction",
-                          default="static", choices=("static",)),
+        "pressure": Param("choice", "which pressure is continuous across the junction: static "
+                          "p (solver S) or total p + rho u^2/2 (solver T)",
+                          default="static", choices=("static", "total")),
         "closure": Param("choice", "closure of the ghost velocity: Bernoulli-consistent (b) or "
-                         "mass-consistent (a)", default="bernoulli", choices=("bernoulli", "mass")),
+                         "mass-consistent (a); default bernoulli for static, total always uses "
+                         "mass", default=None, choices=("bernoulli", "mass")),
     }
     kernel = static_junction_kernel
     failures = {1: "no admissible junction pressure (negative discriminant)",
                 2: "junction ghost area is not positive",
-                3: "Bernoulli closure has no real ghost velocity (lambda too small)"}
+                3: "Bernoulli closure has no real ghost velocity (lambda too small)",
+                4: "total-pressure junction: a trace is outside the admissible set "
+                   "(A <= 0 or lambda <= |u|)",
+                5: "total-pressure junction: Newton iteration did not converge"}
 
     def __init__(self, names, params, ends):
         super().__init__(names, params, ends)
-        self._closure = np.array([[c == "mass"] for c in self.params["closure"]], dtype=float)
+        total = [p == "total" for p in self.params["pressure"]]
+        bad = [Problem(f"nodes.{name}.closure", "closure 'bernoulli' does not apply to "
+                       "pressure 'total' (its ghost velocity is fixed by v_u = H)",
+                       "closure 'mass' or no closure with pressure 'total'")
+               for name, c, tot in zip(self.names, self.params["closure"], total)
+               if tot and c == "bernoulli"]
+        if bad:
+            raise ConfigError(bad)
+        self._params = np.array([[tot or c == "mass", tot]
+                                 for c, tot in zip(self.params["closure"], total)], dtype=float)
 
     def kernel_params(self, t):
-        return self._closure
+        return self._params

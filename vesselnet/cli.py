@@ -1,0 +1,206 @@
+"""The ``vesselnet`` command line (documented in ``docs/cli.md``).
+
+``vesselnet run NETWORK.yaml [-o DIR] [--t-end T] [--no-plots]``
+    Run the file's ``run:`` section; save ``results.npz``/``results.json``
+    (:mod:`vesselnet.io.results`) and the standard plots
+    (:func:`vesselnet.plotting.plot_standard`) into ``DIR`` (default
+    ``results/<network name>``).
+``vesselnet check NETWORK.yaml``
+    Validate the file and print a summary of the network.
+``vesselnet convert openbf MODEL -o OUT``
+    Convert an openBF model into a vesselnet network file.
+
+Exit codes: 0 success, 2 invalid input (every problem of the description is
+printed to stderr), 3 numerical failure (partial results are saved).
+
+>>> main(["--version"])  # doctest: +ELLIPSIS
+vesselnet ...
+0
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["main", "build_parser", "EXIT_OK", "EXIT_INPUT", "EXIT_SIMULATION"]
+
+#: Exit codes.
+EXIT_OK, EXIT_INPUT, EXIT_SIMULATION = 0, 2, 3
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``vesselnet``."""
+    from . import __version__
+
+    p = argparse.ArgumentParser(
+        prog="vesselnet",
+        description="One-dimensional blood flow on vessel networks.",
+        epilog="exit codes: 0 success, 2 invalid input, 3 numerical failure")
+    p.add_argument("--version", action="version", version=f"vesselnet {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    run = sub.add_parser("run", help="run a network file and save results and plots",
+                         description="Run the run: section of a network file; save "
+                                     "results.npz, results.json and PNG plots.")
+    run.add_argument("network", metavar="NETWORK.yaml", help="network description")
+    run.add_argument("-o", "--output", metavar="DIR", default=None,
+                     help="output folder (default: results/<network name>)")
+    run.add_argument("--t-end", type=float, default=None, metavar="T",
+                     help="end time in the network's time unit (overrides run.t_end)")
+    run.add_argument("--no-plots", action="store_true", help="do not write PNG plots")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    check = sub.add_parser("check", help="validate a network file and print its summary",
+                           description="Validate a network file; print every problem "
+                                       "(exit 2) or a summary of the network (exit 0).")
+    check.add_argument("network", metavar="NETWORK.yaml", help="network description")
+
+    conv = sub.add_parser("convert", help="convert a model of another tool to a network file",
+                          description="Convert a model of another tool into a vesselnet "
+                                      "network file.")
+    formats = conv.add_subparsers(dest="format", metavar="FORMAT", required=True)
+    ob = formats.add_parser("openbf", help="openBF model (YAML + vessel CSV)",
+                            description="Convert an openBF model into a vesselnet network file.")
+    ob.add_argument("model", metavar="MODEL", help="openBF model file")
+    ob.add_argument("-o", "--output", metavar="OUT", required=True,
+                    help="network file to write")
+    return p
+
+
+def _err(*lines) -> None:
+    for line in lines:
+        print(line, file=sys.stderr)
+
+
+def _config_error(err) -> int:
+    _err(str(err))
+    return EXIT_INPUT
+
+
+def _default_dir(name: str) -> Path:
+    safe = re.sub(r"[^A-Za-z0-9_.+-]+", "_", name).strip("._") or "network"
+    return Path("results") / safe
+
+
+def _save(result, out: Path, plots: bool, error: str | None = None) -> list[Path]:
+    from .io.results import save_result
+
+    files = save_result(result, out, error=error)
+    if plots:
+        try:
+            from .plotting import plot_standard
+
+            files += plot_standard(result, out)
+        except Exception as exc:  # plots are a convenience: never lose the saved results
+            _err(f"warning: plots not written: {type(exc).__name__}: {exc}")
+    return files
+
+
+def _run(args) -> int:
+    from .errors import ConfigError, SimulationError
+    from .network import load_network
+    from .simulation import simulate
+
+    try:
+        net = load_network(args.network)
+    except ConfigError as err:
+        return _config_error(err)
+    out = Path(args.output) if args.output else _default_dir(net.name)
+    if args.t_end is not None and not args.t_end > 0:
+        _err(f"--t-end must be > 0, got {args.t_end:g}")
+        return EXIT_INPUT
+    start = time.perf_counter()
+    try:
+        result = simulate(net, t_end=args.t_end, progress=not args.no_progress)
+    except ConfigError as err:
+        return _config_error(err)
+    except SimulationError as err:
+        _err(f"simulation failed: {err}")
+        if err.result is not None:
+            files = _save(err.result, out, not args.no_plots, error=str(err))
+            _err(f"partial results up to t = {err.result.times[-1]:.6g} saved in {out} "
+                 f"({len(files)} files)")
+        return EXIT_SIMULATION
+    wall = time.perf_counter() - start
+    files = _save(result, out, not args.no_plots)
+    st = result.stats
+    rate = st.get("cell_updates_per_second", 0.0)
+    print(f"{net.name}: t_end {st['t_end']:.6g} {_time_label(net)}, {st['steps']} steps, "
+          f"{st['cells']} cells, wall time {wall:.3g} s ({rate:.3g} cell updates/s)")
+    pngs = sum(1 for f in files if f.suffix == ".png")
+    print(f"saved in {out}: results.npz, results.json" + (f", {pngs} plots" if pngs else ""))
+    return EXIT_OK
+
+
+def _time_label(net) -> str:
+    from .units import label
+
+    return label("time", net.units)
+
+
+def _check(args) -> int:
+    from .errors import ConfigError
+    from .network import load_network
+
+    try:
+        net = load_network(args.network)
+    except ConfigError as err:
+        return _config_error(err)
+    print(net.summary())
+    return EXIT_OK
+
+
+def _convert(args) -> int:
+    from .errors import ConfigError
+
+    try:
+        from .convert.openbf import convert_file
+    except ModuleNotFoundError as exc:
+        if exc.name not in ("vesselnet.convert", "vesselnet.convert.openbf"):
+            raise
+        _err("vesselnet convert openbf: the openBF converter (vesselnet.convert.openbf) "
+             "is not available in this installation")
+        return EXIT_INPUT
+    try:
+        written = convert_file(args.model, args.output)
+    except ConfigError as err:
+        return _config_error(err)
+    except (OSError, ValueError) as err:
+        _err(f"vesselnet convert openbf: {err}")
+        return EXIT_INPUT
+    print(f"wrote {written if written is not None else args.output}")
+    return EXIT_OK
+
+
+def main(argv=None) -> int:
+    """Run the ``vesselnet`` command line.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Arguments without the program name; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        Exit code: 0 success, 2 invalid input, 3 numerical failure.
+    """
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version, usage errors
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
+    handler = {"run": _run, "check": _check, "convert": _convert}[args.command]
+    try:
+        return handler(args)
+    except KeyboardInterrupt:
+        _err("interrupted")
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())

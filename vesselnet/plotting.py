@@ -1,0 +1,633 @@
+"""Plots of simulation results: profiles over space, run comparisons, standard plots.
+
+This is the only vesselnet module that imports matplotlib.  Without a display
+(no ``DISPLAY``/``WAYLAND_DISPLAY`` on Linux and no ``MPLBACKEND`` set) the
+non-interactive Agg backend is selected.  Figures are built with the
+object-oriented API (:class:`matplotlib.figure.Figure`, no pyplot state), so
+creating many of them in a loop leaks nothing; save one with
+``fig.savefig("name.png")``.
+
+Values are plotted in the unit system of the network (``units:`` of the
+file); axis labels name the units from :mod:`vesselnet.units`, e.g.
+``pressure p [dyne/cm^2]`` for ``units: cgs``.  Pressure can instead be shown
+in mmHg (``pressure_unit="mmHg"``).
+
+Space axis: a chain of vessels is laid out end to end by
+:func:`concatenated_x`.  For the paper's two-segment vessel (vessels
+``proximal`` and ``distal``, or two vessels joined by a ``catheter-tip``
+node) the junction, i.e. the catheter tip, is at ``x = 0``: ``proximal`` covers
+``[-5, 0]`` and ``distal`` ``[0, 5]``.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import sys
+from pathlib import Path
+from typing import Mapping
+
+import matplotlib
+
+if (not os.environ.get("MPLBACKEND") and sys.platform.startswith("linux")
+        and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))):
+    matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+
+from . import units as _units  # noqa: E402
+from .result import QUANTITIES  # noqa: E402
+
+__all__ = ["concatenated_x", "chain_order", "plot_profiles", "compare_profiles", "plot_probes",
+           "plot_node_state", "plot_standard", "quantity_label", "GROSS_COLOR"]
+
+#: Colour of gross area ``A + A_c`` and gross flow ``A u + A_c w`` lines (as in the paper).
+GROSS_COLOR = "tab:red"
+
+#: Long names of the quantities, used in axis labels.
+NAMES = {
+    "A": "section area",
+    "u": "velocity",
+    "Q": "flow rate",
+    "p": "pressure",
+    "w": "catheter velocity",
+    "A_gross": "gross section area",
+    "Q_gross": "gross flow rate",
+}
+
+#: Symbols of the quantities (matplotlib mathtext).
+SYMBOLS = {"A": "$A$", "u": "$u$", "Q": "$Q$", "p": "$p$", "w": "$w$",
+           "A_gross": "$A + A_c$", "Q_gross": "$Au + A_c w$"}
+
+#: The gross counterpart drawn in red over a net quantity.
+GROSS_OF = {"A": "A_gross", "Q": "Q_gross"}
+
+
+# ---------------------------------------------------------------------------
+# labels and units
+
+
+def _pretty_unit(label: str) -> str:
+    """``'cm^3/s'`` -> ``'cm$^{3}$/s'`` for matplotlib."""
+    return re.sub(r"\^(-?\d+)", r"$^{\1}$", label)
+
+
+def _pressure_factor(units, pressure_unit) -> tuple[float, str]:
+    """Factor and label converting pressure from the network's units to ``pressure_unit``."""
+    system = _units.unit_system(units)
+    if pressure_unit is None or pressure_unit == system.pressure.label:
+        return 1.0, system.pressure.label
+    if str(pressure_unit).lower() == "mmhg":
+        return float(_units.to_mmHg(1.0, system)), "mmHg"
+    for other in _units.unit_systems().values():
+        if other.pressure.label == pressure_unit:
+            return system.pressure.to_si / other.pressure.to_si, pressure_unit
+    known = sorted({s.pressure.label for s in _units.unit_systems().values()} | {"mmHg"})
+    raise ValueError(f"unknown pressure unit {pressure_unit!r}; one of {', '.join(known)}")
+
+
+def _scale(quantity: str, units, pressure_unit) -> tuple[float, str]:
+    """Display factor and unit label of ``quantity`` (a key of :data:`QUANTITIES`)."""
+    if quantity not in QUANTITIES:
+        raise KeyError(f"unknown quantity {quantity!r}; available: {', '.join(QUANTITIES)}")
+    dim = QUANTITIES[quantity]
+    if dim == "pressure":
+        return _pressure_factor(units, pressure_unit)
+    return 1.0, _units.label(dim, units)
+
+
+def quantity_label(quantity: str, units, pressure_unit=None, *, symbol: bool = True) -> str:
+    """Axis label of ``quantity`` with its unit.
+
+    Parameters
+    ----------
+    quantity : str
+        One of ``A, u, Q, p, w, A_gross, Q_gross``.
+    units : str or vesselnet.units.UnitSystem
+        Unit system of the network (``"cgs"``, ``"si"``).
+    pressure_unit : str, optional
+        Display unit of pressure: ``None`` (the system's), ``"mmHg"``, ``"Pa"``
+        or ``"dyne/cm^2"``.
+    symbol : bool
+        Include the symbol, e.g. ``$Q$``.
+
+    Returns
+    -------
+    str
+
+    >>> quantity_label("Q", "cgs")
+    'flow rate $Q$ [cm$^{3}$/s]'
+    >>> quantity_label("p", "cgs", "mmHg", symbol=False)
+    'pressure [mmHg]'
+    """
+    _, unit = _scale(quantity, units, pressure_unit)
+    name = NAMES[quantity] + (f" {SYMBOLS[quantity]}" if symbol else "")
+    return f"{name} [{_pretty_unit(unit)}]"
+
+
+# ---------------------------------------------------------------------------
+# space axis
+
+
+def chain_order(network, vessels=None) -> list[str]:
+    """Names of ``vessels`` (default: all, in file order) for :func:`concatenated_x`.
+
+    The two vessels of the paper's catheterised vessel are returned as
+    ``["proximal", "distal"]`` whatever their file order.
+    """
+    names = [v.name for v in network.vessels] if vessels is None else list(vessels)
+    if isinstance(vessels, str):
+        names = [vessels]
+    for name in names:
+        network.vessel(name)  # KeyError naming the vessels
+    if sorted(names) == ["distal", "proximal"]:
+        return ["proximal", "distal"]
+    return names
+
+
+def _tip_at_zero(network, names) -> bool:
+    """Whether the junction of a two-vessel chain is put at ``x = 0``."""
+    if len(names) != 2:
+        return False
+    if names == ["proximal", "distal"]:
+        return True
+    a, b = (network.vessel(n) for n in names)
+    node = network.nodes.get(a.target)
+    return a.target == b.source and node is not None and node.type == "catheter-tip"
+
+
+def _joined(network, a: str, b: str) -> bool:
+    """Whether vessel ``a`` ends where vessel ``b`` starts."""
+    return network.vessel(a).target == network.vessel(b).source
+
+
+def concatenated_x(network, vessels=None) -> dict[str, np.ndarray]:
+    """Cell centres of a chain of vessels laid out end to end [length].
+
+    Each vessel is drawn in its own direction (``from`` -> ``to``), the next
+    one starting where the previous one ends.  For exactly two vessels named
+    ``proximal`` and ``distal`` (or two vessels joined by a ``catheter-tip``
+    node) the junction between them -- the catheter tip -- is at ``x = 0``;
+    otherwise the first vessel starts at ``x = 0``.
+
+    Parameters
+    ----------
+    network : vesselnet.Network
+    vessels : sequence of str, optional
+        Vessel names in chain order; default all vessels in file order.
+
+    Returns
+    -------
+    dict of str to ndarray
+        Global cell-centre coordinate of every cell of each vessel, in chain order.
+
+    >>> import vesselnet
+    >>> tube = {"units": "cgs", "blood": {"density": 1.0}, "nodes": {
+    ...     "a": {"type": "neumann"}, "tip": {"type": "catheter-tip"}, "b": {"type": "neumann"}},
+    ...     "vessels": [
+    ...       {"name": "proximal", "from": "a", "to": "tip", "length": 5, "radius": 0.5,
+    ...        "wall": {"beta": 1e5}, "cells": 2, "catheter": {"radius": 0.1}},
+    ...       {"name": "distal", "from": "tip", "to": "b", "length": 5, "radius": 0.5,
+    ...        "wall": {"beta": 1e5}, "cells": 2}], "name": "doc"}
+    >>> {k: v.tolist() for k, v in concatenated_x(vesselnet.load_network(tube)).items()}
+    {'proximal': [-3.75, -1.25], 'distal': [1.25, 3.75]}
+    """
+    names = chain_order(network, vessels)
+    start = -network.vessel(names[0]).length if _tip_at_zero(network, names) else 0.0
+    out = {}
+    for name in names:
+        v = network.vessel(name)
+        out[name] = start + v.cell_centres()
+        start += v.length
+    return out
+
+
+def _boundaries(network, names, xs) -> list[float]:
+    """x of the inner vessel ends of the chain (junctions, the catheter tip)."""
+    return [float(xs[a][-1] + network.vessel(a).dx / 2) for a in names[:-1]]
+
+
+def _continuous(network, a: str, b: str) -> bool:
+    """Whether a line runs on from vessel ``a`` into ``b``: joined, same catheter area.
+
+    Net area and flow jump at a catheter tip by construction (the catheter
+    occupies ``A_c`` and removes ``A_c w``), so lines are broken there.
+    """
+    va, vb = network.vessel(a), network.vessel(b)
+    return _joined(network, a, b) and va.catheter_area == vb.catheter_area
+
+
+def _chain_line(network, names, xs, values: Mapping[str, np.ndarray]):
+    """Concatenate per-vessel values; a NaN breaks the line between vessels that
+    are not joined or differ in catheter area (at a catheter tip)."""
+    xx, yy = [], []
+    for k, name in enumerate(names):
+        if name not in values:
+            if xx and not np.isnan(yy[-1][-1]):
+                xx.append(np.array([np.nan]))
+                yy.append(np.array([np.nan]))
+            continue
+        if k > 0 and xx and not _continuous(network, names[k - 1], name):
+            xx.append(np.array([np.nan]))
+            yy.append(np.array([np.nan]))
+        xx.append(xs[name])
+        yy.append(values[name])
+    if not xx:
+        return np.array([]), np.array([])
+    return np.concatenate(xx), np.concatenate(yy)
+
+
+# ---------------------------------------------------------------------------
+# times
+
+
+def _differs(fields, gfields, idx) -> bool:
+    """Whether a gross quantity differs visibly from the net one at the drawn times."""
+    for n, g in gfields.items():
+        f = fields[n][idx]
+        scale = max(float(np.nanmax(np.abs(f))), 1e-300)
+        if np.nanmax(np.abs(g[idx] - f)) > 1e-9 * scale:
+            return True
+    return False
+
+
+def _time_indices(result, times) -> list[int]:
+    """Indices of the saved ``times`` of ``result`` (all saved times by default)."""
+    saved = np.asarray(result.times)
+    if times is None:
+        return list(range(len(saved)))
+    tol = 1e-9 * max(1.0, float(np.max(np.abs(saved))) if len(saved) else 1.0)
+    out = []
+    for t in np.atleast_1d(times):
+        i = int(np.argmin(np.abs(saved - t)))
+        if abs(saved[i] - t) > max(tol, 1e-6 * abs(t)):
+            raise ValueError(f"time {t:g} was not saved; saved times: "
+                             + ", ".join(f"{s:g}" for s in saved)
+                             + " (add it to run.save_at or simulate(save_at=...))")
+        out.append(i)
+    return out
+
+
+def _time_text(t: float, units) -> str:
+    return f"t = {t:.4g} {_units.label('time', units)}"
+
+
+# ---------------------------------------------------------------------------
+# profiles
+
+
+def _new_axes(nrows, ncols, figsize, sharey="row"):
+    fig = Figure(figsize=figsize, layout="constrained")
+    axes = fig.subplots(nrows, ncols, sharex=True, sharey=sharey, squeeze=False)
+    return fig, axes
+
+
+def _catheterised(result, names) -> list[str]:
+    return [n for n in names if result.network.vessel(n).catheter_area > 0]
+
+
+def _style_axis(ax):
+    ax.grid(True, color="0.9", linewidth=0.6)
+    ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=True)
+
+
+def plot_profiles(result, vessels=None, quantities=("Q", "p", "A"), times=None, ax=None,
+                  style=None, gross=True, *, pressure_unit=None, cmap="viridis",
+                  figsize=None, title=None):
+    """Quantities over space along a chain of vessels, several saved times per panel.
+
+    Parameters
+    ----------
+    result : vesselnet.Result
+    vessels : str or sequence of str, optional
+        Vessels laid out end to end by :func:`concatenated_x`; default all
+        vessels in file order (the paper's vessel: tip at ``x = 0``).
+    quantities : sequence of str
+        One panel (row) per quantity: ``A`` [area], ``u`` [velocity],
+        ``Q`` [flow], ``p`` [pressure], ``w`` [velocity], ``A_gross``, ``Q_gross``.
+    times : sequence of float, optional
+        Saved times to draw [time]; default all saved times.  A time that was
+        not saved raises ``ValueError``.
+    ax : Axes or sequence of Axes, optional
+        One axes per quantity to draw into; default a new figure.
+    style : dict, optional
+        Line keyword arguments of the net quantities (e.g. ``{"linestyle": "--"}``);
+        the colour, if given, replaces the per-time colours.
+    gross : bool
+        Overlay the gross area ``A + A_c`` on ``A`` panels and the gross flow
+        ``A u + A_c w`` on ``Q`` panels, in shades of red, over catheterised vessels.
+    pressure_unit : str, optional
+        ``None`` (the network's unit, e.g. dyne/cm^2), ``"mmHg"``, ``"Pa"``.
+    cmap : str
+        Colormap of the times (net quantities).
+    figsize : (float, float), optional
+        Figure size [inch].
+    title : str, optional
+        Figure title; default the network name.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    net = result.network
+    names = chain_order(net, vessels)
+    xs = concatenated_x(net, names)
+    quantities = [quantities] if isinstance(quantities, str) else list(quantities)
+    idx = _time_indices(result, times)
+    if ax is None:
+        fig, axes = _new_axes(len(quantities), 1, figsize or (7.0, 2.3 * len(quantities) + 0.6),
+                              sharey=False)
+        axes = axes[:, 0]
+        fig.suptitle(title if title is not None else f"{net.name}: {', '.join(names)}")
+    else:
+        axes = np.atleast_1d(np.asarray(ax, dtype=object)).ravel()
+        if len(axes) != len(quantities):
+            raise ValueError(f"{len(quantities)} quantities need {len(quantities)} axes, "
+                             f"got {len(axes)}")
+        fig = axes[0].figure
+    colors = matplotlib.colormaps[cmap](np.linspace(0.0, 0.85, max(len(idx), 1)))
+    reds = matplotlib.colormaps["Reds"](np.linspace(0.55, 1.0, max(len(idx), 1)))
+    style = dict(style or {})
+    cath = _catheterised(result, names)
+    bounds = _boundaries(net, names, xs)
+    drew_gross = False
+    for a, q in zip(axes, quantities):
+        factor, _ = _scale(q, net.units, pressure_unit)
+        fields = {n: result.field(n, q) * factor for n in names}
+        gq = GROSS_OF.get(q) if gross and cath else None
+        gfields = {n: result.field(n, gq) * factor for n in cath} if gq else {}
+        if gq and not _differs(fields, gfields, idx):
+            gq = None
+        drew_gross |= bool(gq)
+        for k, i in enumerate(idx):
+            kw = {"color": colors[k], "linewidth": 1.3, **style}
+            x, y = _chain_line(net, names, xs, {n: f[i] for n, f in fields.items()})
+            a.plot(x, y, label=_time_text(result.times[i], net.units), **kw)
+            if gq:
+                gkw = {**kw, "color": reds[k], "linewidth": 1.1}
+                x, y = _chain_line(net, names, xs, {n: f[i] for n, f in gfields.items()})
+                a.plot(x, y, **gkw)
+        for b in bounds:
+            a.axvline(b, color="0.55", linewidth=0.8, linestyle=":")
+        a.set_ylabel(quantity_label(q, net.units, pressure_unit))
+        _style_axis(a)
+    axes[-1].set_xlabel(f"x [{_units.label('length', net.units)}]")
+    handles, labels = axes[0].get_legend_handles_labels()
+    if drew_gross:
+        handles.append(Line2D([], [], color=reds[-1]))
+        labels.append("red: gross ($A + A_c$, $Au + A_c w$)")
+    if ax is None:
+        fig.legend(handles, labels, loc="outside lower center", fontsize="small", frameon=False,
+                   ncol=min(len(labels), 4))
+    else:
+        axes[0].legend(handles, labels, fontsize="small", loc="best")
+    return fig
+
+
+def compare_profiles(results, labels, linestyles=None, *, times=None, quantities=("Q", "p", "A"),
+                     gross=("A",), vessels=None, colors=None, pressure_unit=None, title=None,
+                     figsize=None, gross_label=None):
+    """Several runs overlaid, in the paper's layout: rows = quantities, columns = times.
+
+    Parameters
+    ----------
+    results : sequence of vesselnet.Result
+        Runs of networks with the same vessels.
+    labels : sequence of str
+        Legend entry of each run.
+    linestyles : sequence of str, optional
+        Line style of each run; default ``"-", "--", ":", "-."``.
+    times : sequence of float, optional
+        Column times [time], saved in every run; default the times saved by
+        all runs, except 0.
+    quantities : sequence of str
+        Row quantities, top to bottom; default flow rate, pressure, section area.
+    gross : sequence of str
+        Net quantities that get their gross counterpart drawn in red (same
+        line style as the run) over catheterised vessels: ``"A"`` -> ``A + A_c``,
+        ``"Q"`` -> ``A u + A_c w``.
+    vessels : sequence of str, optional
+        Chain of vessels, see :func:`concatenated_x`.
+    colors : sequence of str, optional
+        Colour of each run's net lines; default black.
+    pressure_unit : str, optional
+        ``None`` (network unit), ``"mmHg"``, ``"Pa"``.
+    title : str, optional
+        Figure title.
+    figsize : (float, float), optional
+        Figure size [inch].
+    gross_label : str, optional
+        Legend text of the red lines.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    results = list(results)
+    labels = list(labels)
+    if len(labels) != len(results):
+        raise ValueError(f"{len(results)} results but {len(labels)} labels")
+    linestyles = list(linestyles) if linestyles is not None else ["-", "--", ":", "-."]
+    if len(linestyles) < len(results):
+        raise ValueError(f"{len(results)} results but {len(linestyles)} line styles")
+    colors = list(colors) if colors is not None else ["k"] * len(results)
+    quantities = [quantities] if isinstance(quantities, str) else list(quantities)
+    gross = [gross] if isinstance(gross, str) else list(gross or ())
+    net0 = results[0].network
+    units = net0.units
+    names = chain_order(net0, vessels)
+    if times is None:
+        common = set(np.round(results[0].times, 12))
+        for r in results[1:]:
+            common &= set(np.round(r.times, 12))
+        times = sorted(t for t in common if t > 0)
+        if not times:
+            raise ValueError("the results have no common saved time after 0; pass times=")
+    times = list(np.atleast_1d(times))
+    per_run = [_time_indices(r, times) for r in results]
+    nrow, ncol = len(quantities), len(times)
+    fig, axes = _new_axes(nrow, ncol, figsize or (3.6 * ncol + 0.8, 2.5 * nrow + 0.9))
+    drew_gross = False
+    for r, lab, ls, col, idx in zip(results, labels, linestyles, colors, per_run):
+        net = r.network
+        xs = concatenated_x(net, names)  # KeyError if a run lacks one of the vessels
+        cath = _catheterised(r, names)
+        for row, q in enumerate(quantities):
+            factor, _ = _scale(q, units, pressure_unit)
+            fields = {n: r.field(n, q) * factor for n in names}
+            gq = GROSS_OF.get(q) if q in gross and cath else None
+            gfields = {n: r.field(n, gq) * factor for n in cath} if gq else {}
+            for c, i in enumerate(idx):
+                a = axes[row, c]
+                x, y = _chain_line(net, names, xs, {n: f[i] for n, f in fields.items()})
+                a.plot(x, y, color=col, linestyle=ls, linewidth=1.4, label=lab)
+                if gq:
+                    x, y = _chain_line(net, names, xs, {n: f[i] for n, f in gfields.items()})
+                    a.plot(x, y, color=GROSS_COLOR, linestyle=ls, linewidth=1.2)
+                    drew_gross = True
+    bounds = _boundaries(net0, names, concatenated_x(net0, names))
+    for row, q in enumerate(quantities):
+        ylabel = quantity_label(q, units, pressure_unit)
+        if q in gross and drew_gross and GROSS_OF.get(q):
+            ylabel += f"\nred: {NAMES[GROSS_OF[q]]} {SYMBOLS[GROSS_OF[q]]}"
+        axes[row, 0].set_ylabel(ylabel)
+        for c in range(ncol):
+            a = axes[row, c]
+            for b in bounds:
+                a.axvline(b, color="0.55", linewidth=0.8, linestyle=":")
+            _style_axis(a)
+            if row == 0:
+                a.set_title(_time_text(times[c], units))
+            if row == nrow - 1:
+                a.set_xlabel(f"x [{_units.label('length', units)}]")
+    handles = [Line2D([], [], color=col, linestyle=ls, linewidth=1.4)
+               for col, ls in zip(colors, linestyles)]
+    leg_labels = list(labels)
+    if drew_gross:
+        handles.append(Line2D([], [], color=GROSS_COLOR, linewidth=1.2))
+        leg_labels.append(gross_label or "gross (including the catheter)")
+    fig.legend(handles, leg_labels, loc="outside lower center" if title else "outside upper center",
+               ncol=len(handles), fontsize="small", frameon=False)
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+# ---------------------------------------------------------------------------
+# time series
+
+
+def plot_probes(result, quantities=("Q", "p"), *, pressure_unit=None, figsize=None):
+    """Time series of ``quantities`` at every probe of ``run.probes``.
+
+    Parameters
+    ----------
+    result : vesselnet.Result
+    quantities : sequence of str
+        One row per quantity.
+    pressure_unit : str, optional
+        ``None`` (network unit), ``"mmHg"``, ``"Pa"``.
+    figsize : (float, float), optional
+        Figure size [inch].
+
+    Returns
+    -------
+    matplotlib.figure.Figure or None
+        ``None`` if the run has no probes.
+    """
+    if not result.probes:
+        return None
+    net = result.network
+    quantities = [quantities] if isinstance(quantities, str) else list(quantities)
+    fig, axes = _new_axes(len(quantities), 1, figsize or (7.0, 2.3 * len(quantities) + 0.6),
+                          sharey=False)
+    L = _units.label("length", net.units)
+    for a, q in zip(axes[:, 0], quantities):
+        factor, _ = _scale(q, net.units, pressure_unit)
+        for vessel, pos in result.probes:
+            t, v = result.probe(vessel, pos, q)
+            a.plot(t, v * factor, linewidth=1.2, label=f"{vessel} @ {pos:g} {L}")
+        a.set_ylabel(quantity_label(q, net.units, pressure_unit))
+        _style_axis(a)
+    axes[-1, 0].set_xlabel(f"t [{_units.label('time', net.units)}]")
+    axes[0, 0].legend(fontsize="small", loc="best")
+    fig.suptitle(f"{net.name}: probes")
+    return fig
+
+
+def plot_node_state(result, *, figsize=None):
+    """Lumped node state variables (e.g. compliance pressure) at the saved times.
+
+    Returns
+    -------
+    matplotlib.figure.Figure or None
+        ``None`` if no node has lumped state.
+    """
+    if not result.node_state:
+        return None
+    net = result.network
+    fig, axes = _new_axes(1, 1, figsize or (7.0, 3.2), sharey=False)
+    a = axes[0, 0]
+    for key, vals in result.node_state.items():
+        a.plot(result.times, vals, marker="o", markersize=3, label=key)
+    a.set_xlabel(f"t [{_units.label('time', net.units)}]")
+    a.set_ylabel(f"node state [{net.units} units]")
+    _style_axis(a)
+    a.legend(fontsize="small", loc="best")
+    fig.suptitle(f"{net.name}: lumped node state")
+    return fig
+
+
+# ---------------------------------------------------------------------------
+# standard plots
+
+
+def _safe(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name).strip("_") or "vessel"
+
+
+def is_chain(network, names=None) -> bool:
+    """Whether ``names`` (default all vessels) form a chain, each ending where the next starts."""
+    names = chain_order(network, names)
+    return len(names) > 1 and all(_joined(network, a, b) for a, b in zip(names, names[1:]))
+
+
+def plot_standard(result, out_dir, *, dpi=120, pressure_unit=None) -> list[Path]:
+    """Write the standard plots of any network's result as PNG files.
+
+    * ``profiles.png``: ``Q, p, A`` (and ``w`` if a vessel is catheterised)
+      along the whole network at all saved times, if its vessels form a chain;
+    * ``profile_<vessel>.png``: the same for each vessel;
+    * ``probes.png``: time series at the probes of ``run.probes``, if any;
+    * ``node_state.png``: lumped node state, if any node has it.
+
+    Parameters
+    ----------
+    result : vesselnet.Result
+    out_dir : str or path-like
+        Created if missing.
+    dpi : int
+        Resolution [dots per inch].
+    pressure_unit : str, optional
+        ``None`` (network unit), ``"mmHg"``, ``"Pa"``.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    net = result.network
+    written = []
+
+    def save(fig, name):
+        if fig is None:
+            return
+        path = out / name
+        fig.savefig(path, dpi=dpi)
+        written.append(path)
+
+    def quantities(names):
+        q = ["Q", "p", "A"]
+        if any(net.vessel(n).catheter is not None for n in names):
+            q.append("w")
+        return q
+
+    names = chain_order(net)
+    if is_chain(net, names):
+        save(plot_profiles(result, names, quantities(names), pressure_unit=pressure_unit),
+             "profiles.png")
+    used = set()
+    for v in net.vessels:
+        stem = _safe(v.name)
+        while stem in used:
+            stem += "_"
+        used.add(stem)
+        save(plot_profiles(result, [v.name], quantities([v.name]), pressure_unit=pressure_unit,
+                           title=f"{net.name}: vessel {v.name}"), f"profile_{stem}.png")
+    save(plot_probes(result, pressure_unit=pressure_unit), "probes.png")
+    save(plot_node_state(result), "node_state.png")
+    return written
