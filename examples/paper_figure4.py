@@ -19,28 +19,17 @@ Usage::
 
 from __future__ import annotations
 
-import argparse
+import sys
 from pathlib import Path
-
-import yaml
 
 import vesselnet
 from vesselnet.plotting import compare_profiles
 
-PAPER = Path(__file__).resolve().parents[1] / "networks" / "paper"
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _common import load_paper, parse_args  # noqa: E402
+
 RUNS = [("suction-w5000", "$w$ = -5000 cm/s", "-"), ("suction-w10000", "$w$ = -10000 cm/s", ":")]
 TIMES = [0.0025, 0.005]  # s: the save_at time and t_end of both files
-
-
-def load(name: str, cells: int | None = None) -> vesselnet.Network:
-    """The paper network ``name``, with ``cells`` cells per vessel if given."""
-    path = PAPER / f"{name}.yaml"
-    if cells is None:
-        return vesselnet.load_network(path)
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    for vessel in data["vessels"]:
-        vessel["cells"] = int(cells)
-    return vesselnet.load_network(data)
 
 
 def main(out_dir=".", cells=None, argv=None) -> Path:
@@ -61,12 +50,8 @@ def main(out_dir=".", cells=None, argv=None) -> Path:
         The PNG written.
     """
     if argv is not None:
-        p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-        p.add_argument("-o", "--output", default=out_dir, help="output folder")
-        p.add_argument("--cells", type=int, default=cells, help="cells per vessel segment")
-        args = p.parse_args(argv)
-        out_dir, cells = args.output, args.cells
-    results = [vesselnet.simulate(load(name, cells)) for name, _, _ in RUNS]
+        out_dir, cells = parse_args(__doc__, argv, out_dir, cells)
+    results = [vesselnet.simulate(load_paper(name, cells)) for name, _, _ in RUNS]
     n = results[0].network.vessels[0].cells
     fig = compare_profiles(results, [lab for _, lab, _ in RUNS], [ls for _, _, ls in RUNS],
                            times=TIMES, quantities=("Q", "p", "A"), gross=("Q", "A"),
@@ -81,6 +66,4 @@ def main(out_dir=".", cells=None, argv=None) -> Path:
 
 
 if __name__ == "__main__":
-    import sys
-
     print(main(argv=sys.argv[1:]))

@@ -255,7 +255,7 @@ def test_all_problems_reported_with_file_and_line(tmp_path):
     assert "inlet, tip, outlet, island, spare" in undeclared.allowed
     wrong_type = msg["nodes.outlet.type"]
     assert "did you mean 'neumann'?" in wrong_type.message
-    assert "catheter-tip, junction, neumann" in wrong_type.allowed
+    assert all(t in wrong_type.allowed for t in ("catheter-tip", "junction", "neumann"))
     ends = msg["nodes.island"]
     assert "lost" in ends.message and "exactly 2 vessel ends" in ends.allowed
     assert "not connected to any vessel" in msg["nodes.spare"].message

@@ -45,7 +45,7 @@ def test_example_argv(tmp_path):
 
 def test_example_cells_override_keeps_the_rest_of_the_file():
     mod = _example("paper_figure3")
-    net = mod.load("insertion-rc025", cells=40)
+    net = mod.load_paper("insertion-rc025", cells=40)
     ref = vesselnet.load_network(PAPER / "insertion-rc025.yaml")
     assert [v.cells for v in net.vessels] == [40, 40]
     assert net.vessel("proximal").catheter == ref.vessel("proximal").catheter

@@ -40,10 +40,13 @@ def ends_properties(draw, n):
     s = draw(st.lists(st.sampled_from((-1, 1)), min_size=n, max_size=n))
     radius = np.array(draw(st.lists(st.floats(0.2, 0.6), min_size=n, max_size=n)))
     ref_area = np.pi * radius ** 2
-    beta = BETA * np.array(draw(st.lists(st.floats(0.3, 3.0), min_size=n, max_size=n)))
+    # physically scaled walls: h0 = 0.1 r, E in [1.5e6, 6e6] (narrow vessels are stiffer)
+    young = np.array(draw(st.lists(st.floats(1.5e6, 6e6), min_size=n, max_size=n)))
+    beta = young * 0.1 * radius * math.sqrt(math.pi) / ref_area
     p_ext = np.array(draw(st.lists(st.floats(-2000.0, 2000.0), min_size=n, max_size=n)))
-    rc = np.array(draw(st.lists(st.one_of(st.just(0.0), st.floats(0.0, 0.15)),
-                                min_size=n, max_size=n)))
+    # catheters up to 0.3 of the vessel radius, or none
+    rc = radius * np.array(draw(st.lists(st.one_of(st.just(0.0), st.floats(0.0, 0.3)),
+                                         min_size=n, max_size=n)))
     A_c = np.pi * rc ** 2
     cath = rc > 0
     return dict(s=np.array(s), ref_area=ref_area, beta=beta, p_ext=p_ext, A_c=A_c, cath=cath)

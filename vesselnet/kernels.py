@@ -44,6 +44,24 @@ def speed(A, u, w, beta, A_c, catheter, rho):
 
 
 @jit
+def area_jump(Al, Ar, pl, pr, i, j, A0, beta, A_c, p_ext):
+    """Area difference that the central flux diffuses across the face between cells i and j.
+
+    Where the tube law is the same on both sides this is ``Ar - Al``.  Where it
+    differs (taper, property jump inside a vessel) it is the difference of the
+    areas the two pressures give with the face's mean properties, so that a
+    state at rest (uniform pressure, no flow) has no numerical flux.
+    """
+    if A0[i] == A0[j] and beta[i] == beta[j] and A_c[i] == A_c[j] and p_ext[i] == p_ext[j]:
+        return Ar - Al
+    a0 = 0.5 * (A0[i] + A0[j])
+    b = 0.5 * (beta[i] + beta[j])
+    ac = 0.5 * (A_c[i] + A_c[j])
+    pe = 0.5 * (p_ext[i] + p_ext[j])
+    return area_from_pressure(pr, a0, b, ac, pe) - area_from_pressure(pl, a0, b, ac, pe)
+
+
+@jit
 def interior_fluxes(A, u, w, A0, beta, A_c, p_ext, rho, lam, p, f, FL, FR):
     """Physical fluxes ``f`` (rows A, u, w), pressure ``p`` and central interior fluxes.
 
@@ -58,7 +76,8 @@ def interior_fluxes(A, u, w, A0, beta, A_c, p_ext, rho, lam, p, f, FL, FR):
         f[2, i] = 0.5 * w[i] * w[i]
     h = 0.5 * lam
     for i in range(n - 1):
-        a = 0.5 * (f[0, i] + f[0, i + 1]) - h * (A[i + 1] - A[i])
+        dA = area_jump(A[i], A[i + 1], p[i], p[i + 1], i, i + 1, A0, beta, A_c, p_ext)
+        a = 0.5 * (f[0, i] + f[0, i + 1]) - h * dA
         b = 0.5 * (f[1, i] + f[1, i + 1]) - h * (u[i + 1] - u[i])
         c = 0.5 * (f[2, i] + f[2, i + 1]) - h * (w[i + 1] - w[i])
         FR[0, i] = a
@@ -194,7 +213,12 @@ def face_fluxes(UL, UR, A0, beta, A_c, p_ext, rho, lam, pL, pR, fL, fR, FL, FR):
     h = 0.5 * lam
     for i in range(UL.shape[1] - 1):
         for k in range(3):
-            F = 0.5 * (fR[k, i] + fL[k, i + 1]) - h * (UL[k, i + 1] - UR[k, i])
+            if k == 0:
+                dq = area_jump(UR[0, i], UL[0, i + 1], pR[i], pL[i + 1], i, i + 1,
+                               A0, beta, A_c, p_ext)
+            else:
+                dq = UL[k, i + 1] - UR[k, i]
+            F = 0.5 * (fR[k, i] + fL[k, i + 1]) - h * dq
             FR[k, i] = F
             FL[k, i + 1] = F
 

@@ -7,7 +7,7 @@ simulation state lives elsewhere (:mod:`vesselnet.layout`, :mod:`vesselnet.simul
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
 from typing import Any, Mapping
@@ -162,6 +162,21 @@ class Network:
         except KeyError:
             raise KeyError(f"no vessel {name!r}; vessels: {', '.join(self._by_name)}") from None
 
+    def with_cells(self, cells: int | Mapping[str, int]) -> "Network":
+        """A copy with ``cells`` cells in every vessel (or per vessel name, from a mapping).
+
+        >>> net = load_network("networks/paper/insertion-rc010.yaml")  # doctest: +SKIP
+        >>> net.with_cells(100).cells                                    # doctest: +SKIP
+        200
+        """
+        def count(v):
+            n = cells.get(v.name, v.cells) if isinstance(cells, Mapping) else cells
+            if int(n) < 1:
+                raise ValueError(f"vessel {v.name!r}: cells must be >= 1, got {n}")
+            return int(n)
+
+        return replace(self, vessels=tuple(replace(v, cells=count(v)) for v in self.vessels))
+
     @property
     def cells(self) -> int:
         """Total number of cells."""
@@ -205,10 +220,36 @@ class Network:
         ends = network_ends(d)
         nodes = {name: Node(name, spec["type"], dict(spec["params"]), tuple(ends[name]))
                  for name, spec in d["nodes"].items()}
+        _check_tips(nodes, {v.name: v for v in vessels}, doc)
         return cls(name=d["name"], units=d["units"], description=d.get("description", ""),
                    blood=Blood(float(d["blood"]["density"]), float(d["blood"]["viscosity"])),
                    vessels=tuple(vessels), nodes=nodes, solver=dict(d["solver"]),
                    run=dict(d["run"]), source=doc.file)
+
+
+def _check_tips(nodes, vessels, doc):
+    """The tip conditions (9a) assume one tube law on both sides: reject tips that change vessel."""
+    from .errors import ConfigError, Problem
+
+    problems = []
+    for node in nodes.values():
+        if node.type != "catheter-tip":
+            continue
+        law = []
+        for e in node.ends:
+            v = vessels[e.vessel]
+            k = 0 if e.orientation > 0 else -1
+            law.append((v.reference_area()[k], v.stiffness()[k], v.reference_pressure))
+        if not np.allclose(law[0], law[1], rtol=1e-12, atol=0.0):
+            names = " and ".join(e.vessel for e in node.ends)
+            problems.append(Problem(
+                f"nodes.{node.name}", f"catheter tip between {names}, whose radius, wall or "
+                f"reference pressure differ at the tip (A0, beta, p_ext = {law[0]} vs {law[1]})",
+                "a tip inside one vessel: both sides with the same radius, wall and "
+                "reference pressure at the tip (put a junction where the vessel changes)",
+                doc.file, doc.line(("nodes", node.name))))
+    if problems:
+        raise ConfigError(problems)
 
 
 def load_network(path_or_mapping: str | Path | Mapping) -> Network:

@@ -91,6 +91,16 @@ class CentralScheme:
         self._FR = np.empty((3, n))  # flux through the right face of each cell
         self._next = np.empty((3, n))
 
+    def initialise(self, U: np.ndarray) -> None:
+        """Hand the traces of the initial state to every node condition (:meth:`NodeCondition.initialise`)."""
+        lay = self.layout
+        lam = self.speed(U)
+        kernels.interior_fluxes(U[0], U[1], U[2], lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
+                                lam, self._p, self._f, self._FL, self._FR)
+        for plan in self.plans:
+            kernels.gather(U, self._f, self._p, plan.cell, plan.g)
+            plan.condition.initialise(plan.traces(lam, 0.0))
+
     def speed(self, U: np.ndarray) -> float:
         """Relaxation speed ``max(|u| + c, |w|)`` over all cells (paper (20))."""
         lay = self.layout

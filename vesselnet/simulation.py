@@ -74,6 +74,7 @@ def simulate(network: Network, t_end: float | None = None, save_at=None, *,
     scheme = make_scheme(layout, network.solver)
     U = layout.initial_state()
     scheme.check(U, 0.0)
+    scheme.initialise(U)
 
     probes = _Probes(network, layout)
     saved_t, saved_U = [], []

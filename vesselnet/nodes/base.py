@@ -251,6 +251,13 @@ class NodeCondition:
             return self.fluxes(tr)[2]
         return 0.5 * tr.w * tr.w
 
+    def initialise(self, tr: EndTraces) -> None:
+        """Take reference values or lumped state from the initial traces (default: nothing).
+
+        Called once by the scheme with the traces of the initial state, before
+        time 0 is saved.
+        """
+
     def advance(self, tr: EndTraces, F_A: np.ndarray, dt: float) -> None:
         """Advance lumped state over a step of length ``dt`` (default: nothing)."""
 

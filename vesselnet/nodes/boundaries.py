@@ -117,7 +117,7 @@ def _velocity_closure(s, A, u, vu, Ag, vA, P, rho, lam, mass):
 
 @jit
 def inflow_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
-    """Prescribed inflow; ``params[:, 0] = Q_in`` (into the network), ``params[:, 1]`` = closure (a)."""
+    """Prescribed inflow; ``params[:, 0] = Q_in`` (into the network), ``[:, 1]`` = closure (a)."""
     n = g.shape[1]
     F_A = np.empty((n, 1))
     F_u = np.empty((n, 1))
@@ -165,7 +165,7 @@ def pressure_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho,
 
 @jit
 def _reflection_G(x, R, lam, su0, C, A_ref, beta, A_c, rho):
-    """``G(x) = x phi(x) - C`` and ``G'(x)`` of the reflection condition (see :class:`Reflection`)."""
+    """``G(x) = x phi(x) - C`` and ``G'(x)`` of the reflection condition (:class:`Reflection`)."""
     dI = riemann_integral(x, A_ref, beta, A_c, rho)
     phi = (1.0 + R) * (lam - su0) + (1.0 - R) * dI
     c = np.sqrt(beta * x / (2.0 * rho * np.sqrt(x + A_c)))
@@ -244,7 +244,10 @@ def reflection_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rh
 
 @jit
 def windkessel_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
-    """``p(A^c) = P + R Q_out``; ``params[:, 0] = R`` (R1), ``[:, 1] = P`` (P_c or p_out), ``[:, 2]`` closure (a)."""
+    """``p(A^c) = P + R Q_out``.
+
+    ``params[:, 0] = R`` (R1), ``[:, 1] = P`` (P_c or p_out), ``[:, 2]`` = closure (a).
+    """
     n = g.shape[1]
     F_A = np.empty((n, 1))
     F_u = np.empty((n, 1))
@@ -306,15 +309,21 @@ class _Boundary(NodeCondition):
         return self._kp
 
     def initialise(self, tr: EndTraces) -> None:
-        """Take reference / lumped state from the traces of the initial state (default: none).
+        """Take reference / lumped state from the traces of the initial state, once.
 
-        Called once, with the traces of the first flux evaluation (``t = 0``
-        in a run), before those fluxes are computed.
+        Called with the traces of the first flux evaluation (``t = 0`` in a
+        run) before those fluxes are computed, or earlier by a driver that
+        has the initial traces; later calls do nothing.
         """
+        if not self._initialised:
+            self._initialised = True
+            self._initialise(tr)
+
+    def _initialise(self, tr: EndTraces) -> None:
+        """Hook of :meth:`initialise` (default: nothing)."""
 
     def kernel_call(self, g, static, lam, t):
         if not self._initialised:
-            self._initialised = True
             self.initialise(EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5],
                                       lam=lam, t=t, **static))
         return super().kernel_call(g, static, lam, t)
@@ -443,7 +452,7 @@ class Reflection(_Boundary):
         super().__init__(names, params, ends)
         self._kp[:, 0] = self.params["coefficient"]
 
-    def initialise(self, tr):
+    def _initialise(self, tr):
         """Store the reference state ``A(0), u(0)`` of every outlet from the first traces."""
         self._kp[:, 1] = tr.A[:, 0]
         self._kp[:, 2] = tr.u[:, 0]
@@ -472,9 +481,10 @@ class Windkessel(_Boundary):
 
     ``P_c`` is node state ``"pressure"`` (saved as ``NODE.pressure``).  It
     starts at ``initial_pressure`` or, if that is not given, at the pressure
-    of the attached vessel end at ``t = 0`` (taken at the first flux
-    evaluation; the snapshot saved at ``t = 0`` holds the given value or 0
-    until then).
+    of the attached vessel end at ``t = 0``, taken by :meth:`initialise` at
+    the first flux evaluation.  (The run saves its ``t = 0`` snapshot before
+    that evaluation, so without ``initial_pressure`` the saved ``P_c(0)`` is
+    0; all later values are right.)
 
     YAML::
 
@@ -509,7 +519,7 @@ class Windkessel(_Boundary):
         self.state["pressure"][:] = [0.0 if p is None else p
                                      for p in self.params["initial_pressure"]]
 
-    def initialise(self, tr):
+    def _initialise(self, tr):
         """Start ``P_c`` at the end's initial pressure where ``initial_pressure`` is not given."""
         P = self.state["pressure"]
         P[~self._given] = tr.p[~self._given, 0]
@@ -546,7 +556,8 @@ class Resistance(_Boundary):
         "closure": _CLOSURE,
     }
     kernel = windkessel_kernel
-    failures = Windkessel.failures
+    failures = {1: "resistance: no positive ghost area",
+                2: "Bernoulli closure has no real ghost velocity (lambda too small)"}
     _columns = 3
 
     def __init__(self, names, params, ends):

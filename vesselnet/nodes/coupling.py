@@ -137,7 +137,7 @@ class ResidualCoupling(NodeCondition):
     # -- the machinery -----------------------------------------------------------
     @staticmethod
     def ghost(sigma: np.ndarray, tr: EndTraces) -> Ghost:
-        """Ghost states on the half-Riemann lines at parameters ``sigma`` (shape ``(nodes, 2n)``)."""
+        """Ghost states on the half-Riemann lines at ``sigma`` (shape ``(nodes, 2n)``)."""
         n = tr.A.shape[1]
         sA, su = sigma[:, :n], sigma[:, n:]
         s = tr.orientation

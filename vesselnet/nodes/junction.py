@@ -33,8 +33,9 @@ strictly decreasing (and concave) on ``H < min_k (h_k + lam (lam - s_k u_k))``
 from ``sum a_k > 0`` to ``-inf``: one root, found by Newton with a bisection
 safeguard, started from the root of ``G`` linearised at the traces,
 ``H_0 = (sum_k w_k h_k - sum_k s_k Q_k) / sum_k w_k``,
-``w_k = A_k / (lam - s_k u_k)``.  Solver T always uses closure (a): its ghost
-velocity is fixed by ``v_u^c = H``, so ``closure: bernoulli`` is rejected.
+``w_k = A_k / (lam - s_k u_k)``.  Solver T always uses closure (a) (its ghost
+velocity is fixed by ``v_u^c = H``); the ``closure`` parameter applies to
+``pressure: static`` only.
 
 Loops, any orientation and catheterised vessels are allowed (the catheter
 velocity passes through transparently).  All junctions of a batch, static
@@ -50,7 +51,6 @@ import numpy as np
 
 from ..kernels import jit
 from ..model import area_from_pressure
-from ..errors import ConfigError, Problem
 from ..params import Param
 from .base import NodeCondition, register
 
@@ -77,7 +77,7 @@ def _total_G(H, g, orientation, j, m, lam):
 
 @jit
 def total_pressure_node(g, orientation, j, m, lam, F_A, F_u):
-    """Solver T at node ``j`` of the batch; fills ``F_A[j], F_u[j]``; returns a failure code or 0."""
+    """Solver T at node ``j``: fills ``F_A[j], F_u[j]``; returns a failure code or 0."""
     H_max = np.inf
     num = 0.0
     den = 0.0
@@ -199,8 +199,7 @@ class Junction(NodeCondition):
     """Mass-conserving junction of n >= 2 ends, continuous static (S) or total (T) pressure.
 
     See the module docstring for the equations.  ``closure`` applies to
-    ``pressure: static`` (default ``bernoulli``); ``pressure: total`` always
-    uses closure (a) and rejects an explicit ``closure: bernoulli``.
+    ``pressure: static``; ``pressure: total`` always uses closure (a).
     """
 
     type_name = "junction"
@@ -210,8 +209,8 @@ class Junction(NodeCondition):
                           "p (solver S) or total p + rho u^2/2 (solver T)",
                           default="static", choices=("static", "total")),
         "closure": Param("choice", "closure of the ghost velocity: Bernoulli-consistent (b) or "
-                         "mass-consistent (a); default bernoulli for static, total always uses "
-                         "mass", default=None, choices=("bernoulli", "mass")),
+                         "mass-consistent (a), for pressure 'static' (pressure 'total' always uses "
+                         "(a))", default="bernoulli", choices=("bernoulli", "mass")),
     }
     kernel = static_junction_kernel
     failures = {1: "no admissible junction pressure (negative discriminant)",
@@ -224,13 +223,6 @@ class Junction(NodeCondition):
     def __init__(self, names, params, ends):
         super().__init__(names, params, ends)
         total = [p == "total" for p in self.params["pressure"]]
-        bad = [Problem(f"nodes.{name}.closure", "closure 'bernoulli' does not apply to "
-                       "pressure 'total' (its ghost velocity is fixed by v_u = H)",
-                       "closure 'mass' or no closure with pressure 'total'")
-               for name, c, tot in zip(self.names, self.params["closure"], total)
-               if tot and c == "bernoulli"]
-        if bad:
-            raise ConfigError(bad)
         self._params = np.array([[tot or c == "mass", tot]
                                  for c, tot in zip(self.params["closure"], total)], dtype=float)
 
