@@ -1,0 +1,84 @@
+"""Observed order of the second-order scheme (MUSCL + Heun) on a smooth nonlinear pulse.
+
+Errors are measured between successive refinements (the finer solution averaged
+onto the coarser cells), in L1 of the velocity, at a time before the pulse
+reaches the ends.  Measured on this set-up (N = 100 ... 1600, MC limiter,
+CFL 0.5): single vessel 1.80, 1.83, 1.93; through a 1-1 static-pressure
+junction joining different vessels 1.85, 1.69, 1.60 (the junction costs order;
+see the note on issue 4).  First order gives 0.88 ... 0.93.
+"""
+
+import numpy as np
+import pytest
+
+import vesselnet
+from vesselnet import model
+from vesselnet.layout import Layout
+from vesselnet.simulation import make_scheme
+
+WALL = {"young_modulus": 3e6, "thickness": 0.05}
+
+
+def pulse_network(N, order, junction=False, limiter="mc"):
+    if junction:
+        vessels = [{"name": "a", "from": "i", "to": "j", "length": 5.0, "radius": 0.5,
+                    "wall": WALL, "cells": N // 2},
+                   {"name": "b", "from": "j", "to": "o", "length": 5.0, "radius": 0.45,
+                    "wall": {"young_modulus": 4e6, "thickness": 0.05}, "cells": N // 2}]
+        nodes = {"i": {"type": "neumann"}, "j": {"type": "junction"}, "o": {"type": "neumann"}}
+    else:
+        vessels = [{"name": "a", "from": "i", "to": "o", "length": 10.0, "radius": 0.5,
+                    "wall": WALL, "cells": N}]
+        nodes = {"i": {"type": "neumann"}, "o": {"type": "neumann"}}
+    solver = {"order": order, "cfl": 0.5 if order == 2 else 0.9, "limiter": limiter}
+    return vesselnet.load_network({"name": "pulse", "units": "cgs", "blood": {"density": 1.0},
+                                   "vessels": vessels, "nodes": nodes, "solver": solver})
+
+
+def run(net, T=0.006):
+    lay = Layout(net)
+    scheme = make_scheme(lay, net.solver)
+    U = lay.initial_state()
+    x = np.concatenate([v.cell_centres() + 5.0 * k for k, v in enumerate(net.vessels)])
+    bump = np.exp(-((x - 4.0) / 0.6) ** 2)
+    U[0] = model.area_from_pressure(5000.0 * bump, lay.A0, lay.beta, lay.A_c, lay.p_ext)
+    U[1] = 50.0 * bump
+    t = 0.0
+    while t < T:
+        dt, _ = scheme.step(U, t, T - t)
+        t = T if dt >= T - t else t + dt
+    return U
+
+
+def observed_orders(order, junction, Ns=(100, 200, 400, 800, 1600)):
+    sols = [run(pulse_network(N, order, junction)) for N in Ns]
+    errs = [np.abs(c[1] - 0.5 * (f[1, 0::2] + f[1, 1::2])).mean() for c, f in zip(sols, sols[1:])]
+    return [np.log2(a / b) for a, b in zip(errs, errs[1:])]
+
+
+def test_second_order_single_vessel():
+    orders = observed_orders(2, junction=False)
+    assert orders[-1] >= 1.8, orders
+
+
+def test_second_order_through_static_junction():
+    orders = observed_orders(2, junction=True)
+    assert min(orders) >= 1.5, orders
+
+
+def test_first_order_is_first_order():
+    orders = observed_orders(1, junction=False, Ns=(100, 200, 400, 800))
+    assert all(0.8 <= o <= 1.2 for o in orders), orders
+
+
+@pytest.mark.parametrize("limiter", ["minmod", "mc"])
+def test_second_order_keeps_rest_in_tapered_vessel(limiter):
+    net = vesselnet.load_network({
+        "name": "rest", "units": "cgs", "blood": {"density": 1.0},
+        "vessels": [{"name": "a", "from": "i", "to": "o", "length": 10.0,
+                     "radius": {"proximal": 0.5, "distal": 0.35}, "wall": WALL, "cells": 80}],
+        "nodes": {"i": {"type": "neumann"}, "o": {"type": "neumann"}},
+        "initial": {"pressure": 3000.0}, "solver": {"order": 2, "limiter": limiter, "cfl": 0.5}})
+    res = vesselnet.simulate(net, t_end=0.01)
+    np.testing.assert_allclose(res.states[-1, 0], res.states[0, 0], rtol=1e-13)
+    assert np.abs(res.states[-1, 1]).max() < 1e-9
