@@ -23,7 +23,8 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 import vesselnet
-from conftest import A0, BETA, RHO, h_flux, make_traces, paper_tip_network, pressure, wave_speed
+from conftest import (A0, BETA, h_flux, make_traces, network, paper_tip_network, pressure, vessel,
+                      wave_speed)
 from vesselnet.nodes import EndInfo
 from vesselnet.nodes.catheter_tip import CatheterTip, tip_coupling
 
@@ -315,7 +316,6 @@ def test_radius_zero_network_equals_network_without_catheter():
     """
     left = {"pressure": 8000.0, "velocity": 50.0}
     right = {"pressure": -3000.0, "velocity": -20.0}
-    from conftest import network, vessel
     X = network([vessel("a", "n0", "j", initial=left, cells=80),
                  vessel("b", "j", "tip", initial=right, cells=80, catheter=0.0),
                  vessel("c", "tip", "n1", initial=right, cells=80)],

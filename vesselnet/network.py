@@ -239,12 +239,14 @@ def _check_tips(nodes, vessels, doc):
         for e in node.ends:
             v = vessels[e.vessel]
             k = 0 if e.orientation > 0 else -1
-            law.append((v.reference_area()[k], v.stiffness()[k], v.reference_pressure))
+            law.append((float(v.reference_area()[k]), float(v.stiffness()[k]),
+                        float(v.reference_pressure)))
         if not np.allclose(law[0], law[1], rtol=1e-12, atol=0.0):
             names = " and ".join(e.vessel for e in node.ends)
             problems.append(Problem(
                 f"nodes.{node.name}", f"catheter tip between {names}, whose radius, wall or "
-                f"reference pressure differ at the tip (A0, beta, p_ext = {law[0]} vs {law[1]})",
+                f"reference pressure differ at the tip (A0, beta, p_ext = "
+                f"{', '.join(f'{x:.6g}' for x in law[0])} vs {', '.join(f'{x:.6g}' for x in law[1])})",
                 "a tip inside one vessel: both sides with the same radius, wall and "
                 "reference pressure at the tip (put a junction where the vessel changes)",
                 doc.file, doc.line(("nodes", node.name))))

@@ -136,7 +136,7 @@ class CentralScheme:
         FL, FR = self.face_fluxes(U, lam, t)
         bad = kernels.update(U, FL, FR, self.inv_dx, self.layout.K_R, dt, self._next)
         if bad >= 0:
-            self._raise_state(self._next, t + dt, "")
+            self._raise_state(self._next, t, "")
         for plan in self.plans:
             if plan.stateful:
                 plan.condition.advance(plan.traces(lam, t), plan.flux_A, dt)
@@ -228,7 +228,7 @@ class MUSCLScheme(CentralScheme):
         FL, FR = self.face_fluxes(U, lam, t)
         bad = kernels.update(U, FL, FR, self.inv_dx, lay.K_R, dt, U1)
         if bad >= 0:
-            self._raise_state(U1, t + dt, "")
+            self._raise_state(U1, t, "")
         self._advance_nodes(lam, t, dt)
         # stage 2: U2 = U1 + dt L(U1), then U <- (U + U2) / 2
         lam2 = max(lam, self.speed(U1))
@@ -236,13 +236,13 @@ class MUSCLScheme(CentralScheme):
         FL, FR = self.face_fluxes(U1, lam2, t + dt)
         bad = kernels.update(U1, FL, FR, self.inv_dx, lay.K_R, dt, U2)
         if bad >= 0:
-            self._raise_state(U2, t + dt, "")
+            self._raise_state(U2, t, "")
         self._advance_nodes(lam2, t + dt, dt)
         for plan, old in zip(self.plans, saved):
             for k, v in old.items():
                 plan.condition.state[k][...] = 0.5 * (v + plan.condition.state[k])
         U2 += U
         U2 *= 0.5
-        self.check(U2, t + dt)
+        self.check(U2, t)  # reports the last good time
         U[...] = U2
         return dt, lam
