@@ -16,8 +16,9 @@ import pytest
 import vesselnet
 import vesselnet.signals
 from vesselnet.convert.openbf import (SHIPPED_NETWORKS, characteristic_impedance, convert_file,
-                                      convert_mapping, detect_version, dump_network, read_model,
-                                      regenerate_shipped, wall_thickness)
+                                      convert_mapping, converged_cycles, detect_version,
+                                      dump_network, read_model, regenerate_shipped,
+                                      wall_thickness)
 from vesselnet.errors import ConfigError
 from vesselnet.io.strict_yaml import load_located
 
@@ -386,6 +387,32 @@ def test_shipped_networks_are_fresh_conversions(tmp_path):
     stale = [str(p) for p in made if (tmp_path / p).read_bytes() != (NETWORKS / p).read_bytes()]
     assert not stale, ("shipped files differ from a fresh conversion; run "
                        "'python -m vesselnet.convert.openbf --regenerate': " + ", ".join(stale))
+
+
+def test_converged_cycles(tmp_path):
+    f = tmp_path / "x.conv"
+    f.write_text("Converged after 2 iterations\n")
+    assert converged_cycles(f) == 3  # the first comparison ends cycle 2
+    f.write_text("Not converged after 100 cycles\n")
+    assert converged_cycles(f) == 100
+    f.write_text("something else\n")
+    with pytest.raises(ValueError, match="not an openBF .conv"):
+        converged_cycles(f)
+
+
+@needs_ref
+@pytest.mark.parametrize("case, cycles", [("single-artery", 12), ("bifurcation", 13),
+                                          ("conjunction", 3), ("aspirator", 3), ("adan56", 16)])
+def test_shipped_openbf_networks_run_as_many_cycles_as_openbf(case, cycles):
+    """t_end = the cycles of openBF's .conv (not its cap of 100); save_at = its last cycle."""
+    item = next(i for i in SHIPPED_NETWORKS if i.out == f"openbf/{case}.yaml")
+    assert converged_cycles(REF / item.conv) == cycles
+    data, _ = load_located((NETWORKS / item.out).read_text(), item.out)
+    T = data["nodes"]["n1"]["flow"]["period"]
+    assert data["run"]["t_end"] == pytest.approx(cycles * T)
+    assert data["run"]["save_at"][0] == pytest.approx((cycles - 1) * T)
+    ref = np.loadtxt(REF / f"openbf-results-{case}" / f"{data['vessels'][0]['name']}_P.last")
+    assert (cycles - 1) * T <= ref[0, 0] < ref[-1, 0] <= cycles * T + 1e-3  # openBF's last cycle
 
 
 def _missing_types(path):

@@ -1,7 +1,8 @@
 """The ``vesselnet`` command line (documented in ``docs/cli.md``).
 
 ``vesselnet run NETWORK.yaml [-o DIR] [--t-end T] [--no-plots]``
-    Run the file's ``run:`` section; save ``results.npz``/``results.json``
+    Run the file's ``run:`` section, streaming the snapshots into
+    ``DIR/stream`` as they are computed; save ``results.npz``/``results.json``
     (:mod:`vesselnet.io.results`) and the standard plots
     (:func:`vesselnet.plotting.plot_standard`) into ``DIR`` (default
     ``results/<network name>``).
@@ -30,6 +31,8 @@ __all__ = ["main", "build_parser", "EXIT_OK", "EXIT_INPUT", "EXIT_SIMULATION"]
 
 #: Exit codes.
 EXIT_OK, EXIT_INPUT, EXIT_SIMULATION = 0, 2, 3
+#: Subfolder of the output folder that ``run`` streams the raw snapshots into.
+STREAM_DIR = "stream"
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -115,7 +118,9 @@ def _run(args) -> int:
         return EXIT_INPUT
     start = time.perf_counter()
     try:
-        result = simulate(net, t_end=args.t_end, progress=not args.no_progress)
+        # stream the snapshots to disk as they are computed (memory ~ cells, not times)
+        result = simulate(net, t_end=args.t_end, output=out / STREAM_DIR,
+                          progress=not args.no_progress)
     except ConfigError as err:
         return _config_error(err)
     except SimulationError as err:
@@ -129,7 +134,12 @@ def _run(args) -> int:
     files = _save(result, out, not args.no_plots)
     st = result.stats
     rate = st.get("cell_updates_per_second", 0.0)
-    print(f"{net.name}: t_end {st['t_end']:.6g} {_time_label(net)}, {st['steps']} steps, "
+    cycles = ""
+    if "cycles" in st:
+        cycles = f", {st['cycles']} cycles"
+        if "converged" in st:
+            cycles += " (periodic)" if st["converged"] else " (not periodic yet)"
+    print(f"{net.name}: t_end {st['t_end']:.6g} {_time_label(net)}{cycles}, {st['steps']} steps, "
           f"{st['cells']} cells, wall time {wall:.3g} s ({rate:.3g} cell updates/s)")
     pngs = sum(1 for f in files if f.suffix == ".png")
     print(f"saved in {out}: results.npz, results.json" + (f", {pngs} plots" if pngs else ""))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Mapping
 
 import numpy as np
@@ -53,16 +54,26 @@ class Result:
     network : Network
     times : ndarray
         Saved times [time]: 0, the save times and the end time (up to the last
-        good time if the run failed).
+        good time if the run failed; the end of the last cycle if a periodic
+        run stopped early).
     states : ndarray, shape (len(times), 3, cells)
-        Saved flat states ``(A, u, w)``.
+        Saved flat states ``(A, u, w)``; a read-only ``numpy.memmap`` of the
+        stream folder's ``states.npy`` for a run streamed to disk, so fields
+        are read lazily.
     stats : dict
         ``steps``, ``cells``, ``wall_time`` [s], ``cell_updates_per_second``,
-        ``t_end`` reached, ``lambda_max``.
+        ``t_end`` reached [time], ``lambda_max`` [velocity]; with a
+        ``run.period`` also ``cycles`` (completed cycles); with
+        ``run.until_periodic`` also ``converged`` (bool) and ``periodicity``
+        (the cycle-to-cycle difference after each cycle from the second on,
+        see :mod:`vesselnet.simulation`).
     node_state : dict
         Lumped node state per saved time: ``{"node.var": ndarray(len(times))}``.
     probes : dict
-        ``(vessel, position) -> (times, {"A": ..., "u": ..., "w": ...})``.
+        ``(vessel, position) -> (times, {"A": ..., "u": ..., "w": ...})``, the
+        state at the two cells around the probe, shape ``(samples, 2)``.
+    stream : pathlib.Path or None
+        The stream folder the run was written to (``simulate(output=...)``).
     """
 
     network: Network
@@ -72,27 +83,72 @@ class Result:
     stats: dict
     node_state: Mapping[str, np.ndarray] = field(default_factory=dict)
     probes: Mapping[tuple[str, float], tuple[np.ndarray, dict]] = field(default_factory=dict)
+    stream: Path | None = None
+
+    @classmethod
+    def from_stream(cls, network: Network, directory, layout: Layout | None = None) -> "Result":
+        """The result stored in a stream folder, with its states memory-mapped.
+
+        Parameters
+        ----------
+        network : Network
+            The network that was run (its cells must match the stream).
+        directory : str or path-like
+            Written by ``simulate(network, output=directory)``.
+        layout : Layout, optional
+            ``Layout(network)`` if not given.
+
+        Raises
+        ------
+        ValueError
+            If the folder is not a stream folder or was written for other cells.
+        """
+        from .io.results import load_stream
+
+        data = load_stream(directory)
+        layout = Layout(network) if layout is None else layout
+        meta = data["meta"]
+        vessels = [(v["name"], v["offset"], v["cells"]) for v in meta["vessels"]]
+        mine = [(v.name, int(layout.block(v.name).start), v.cells) for v in network.vessels]
+        if vessels != mine:
+            raise ValueError(f"{directory}: the stream was written for other vessels or cells "
+                             f"than network {network.name!r} has")
+        return cls(network=network, layout=layout, times=data["times"], states=data["states"],
+                   stats=dict(meta.get("stats", {})), node_state=data["node_state"],
+                   probes=data["probes"], stream=Path(directory))
 
     def x(self, vessel: str) -> np.ndarray:
         """Cell centres of ``vessel``, 0 at its ``from`` node [length]."""
         return self.network.vessel(vessel).cell_centres()
 
-    def field(self, vessel: str, quantity: str) -> np.ndarray:
-        """``quantity`` in every cell of ``vessel`` at every saved time, shape ``(times, cells)``.
+    def field(self, vessel: str, quantity: str, index=slice(None)) -> np.ndarray:
+        """``quantity`` in every cell of ``vessel`` at the saved times, shape ``(times, cells)``.
 
-        Quantities: ``A, u, Q, p, w, A_gross, Q_gross`` (see :data:`QUANTITIES`).
+        Parameters
+        ----------
+        vessel : str
+        quantity : str
+            ``A, u, Q, p, w, A_gross, Q_gross`` (see :data:`QUANTITIES`), in
+            the network's units.
+        index : int, slice or array of int
+            Which saved times (rows of :attr:`times`); default all.  An
+            integer gives shape ``(cells,)``.  Only these rows are read from
+            a streamed result.
         """
         s = self.layout.block(vessel)
         lay = self.layout
-        A, u, w = (self.states[:, k, s] for k in range(3))
+        A, u, w = (np.asarray(self.states[index, k, s]) for k in range(3))
         return derive(quantity, A, u, w, lay.A0[s], lay.beta[s], lay.A_c[s], lay.p_ext[s])
 
     def probe(self, vessel: str, position: float, quantity: str):
         """Time series of ``quantity`` at ``position`` [length] along ``vessel``.
 
         Returns ``(times, values)``.  A probe declared in ``run.probes`` is
-        recorded every step; any other position is interpolated linearly
-        between cell centres from the saved snapshots.
+        recorded every step, or, with ``run.probe_interval``, at every
+        multiple of it (linear in time between the two steps around it); any
+        other position is interpolated linearly between cell centres from the
+        saved snapshots.  In space the value is linear between the two cell
+        centres around ``position`` (constant beyond the first and last).
         """
         lay = self.layout
         key = (vessel, float(position))
@@ -101,7 +157,7 @@ class Result:
         params = [np.array([arr[s][i0], arr[s][i1]]) for arr in (lay.A0, lay.beta, lay.A_c, lay.p_ext)]
         if key in self.probes:
             times, raw = self.probes[key]
-            A, u, w = raw["A"], raw["u"], raw["w"]  # shape (steps, 2)
+            A, u, w = (np.asarray(raw[q]) for q in "Auw")  # shape (samples, 2)
         else:
             times = self.times
             A, u, w = (self.states[:, k, s][:, [i0, i1]] for k in range(3))

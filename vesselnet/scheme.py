@@ -32,40 +32,67 @@ from .nodes.base import EndTraces
 
 __all__ = ["CentralScheme"]
 
+_INF = float("inf")
+
 
 class _BatchPlan:
-    """Static gather/scatter data and work arrays of one node batch."""
+    """Static gather/scatter data and work arrays of one node batch.
 
-    def __init__(self, batch, lay: Layout):
+    ``g`` (traces, rows ``A, u, w, v_A, v_u, p``) and ``out`` (fluxes, rows
+    ``F_A, F_u, H``) are contiguous ``(rows, nodes, ends)`` arrays, preallocated
+    once: views into flat buffers shared by all batches when the scheme passes
+    them, so that one compiled call fills the traces of every batch and one
+    scatters all their fluxes.
+    """
+
+    def __init__(self, batch, lay: Layout, g=None, out=None):
         self.condition = batch.condition
         self.cell = np.ascontiguousarray(batch.cell)
         self.orientation = np.ascontiguousarray(batch.orientation)
         self.static = dict(A0=lay.A0[self.cell], beta=lay.beta[self.cell], A_c=lay.A_c[self.cell],
                            p_ext=lay.p_ext[self.cell], orientation=self.orientation,
                            catheter=lay.catheter[self.cell], rho=lay.rho)
-        self.g = np.empty((6, *self.cell.shape))  # traces A, u, w, v_A, v_u, p
+        shape = self.cell.shape
+        self.g = np.empty((6, *shape)) if g is None else g  # traces A, u, w, v_A, v_u, p
+        self.out = np.empty((3, *shape)) if out is None else out  # fluxes F_A, F_u, H
+        assert self.g.shape == (6, *shape) and self.out.shape == (3, *shape)
         self.stateful = bool(self.condition.state_names)
-        self.flux_A = None
+        self.compiled = self.condition.kernel is not None
+        self.flux_A = self.out[0]
+        g = self.g
+        self._traces = EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5], lam=0.0,
+                                 t=0.0, **self.static)
 
     def traces(self, lam, t) -> EndTraces:
-        g = self.g
-        return EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5], lam=lam, t=t,
-                         **self.static)
+        """The batch's :class:`EndTraces` (views of ``g``; one object, re-used with ``lam, t``)."""
+        tr = self._traces
+        tr.lam = lam
+        tr.t = t
+        return tr
 
     def fluxes(self, lam, t):
-        cond = self.condition
-        if cond.kernel is not None:
-            F_A, F_u, H = cond.kernel_call(self.g, self.static, lam, t)
-        else:  # user-defined condition in plain Python
-            F_A, F_u, H = cond.fluxes(self.traces(lam, t))
-            F_A, F_u, H = (np.ascontiguousarray(np.broadcast_to(x, self.cell.shape), dtype=float)
-                           for x in (F_A, F_u, H))
-        self.flux_A = F_A
-        return F_A, F_u, H
+        """Solve the batch on the gathered traces ``g``: the fluxes ``out``.
+
+        ``out`` (shape ``(3, nodes, ends)``) unpacks as ``F_A, F_u, H = plan.fluxes(lam, t)``.
+        """
+        out = self.out
+        if self.compiled:
+            self.condition.kernel_call(self.g, self.static, lam, t, out)
+        else:  # user-defined condition in plain Python (allocates; the slower path)
+            for row, x in zip(out, self.condition.fluxes(self.traces(lam, t))):
+                np.copyto(row, x)
+        return out
 
 
 class CentralScheme:
     """First-order relaxation central scheme of the paper on a :class:`Layout`.
+
+    A step is two compiled calls around the node batches: :func:`kernels.interior_fluxes`
+    (pressure, physical fluxes, the relaxation speed, the area jumps of the faces and the
+    traces of every node batch) and :func:`kernels.advance_cells` (the update in place,
+    with the interior face fluxes computed on the fly and the node fluxes at the vessel
+    ends).  Nothing is allocated per step.  After a step the face arrays ``_FL, _FR``
+    hold the fluxes of the faces at vessel ends only; :meth:`face_fluxes` fills them all.
 
     Parameters
     ----------
@@ -83,28 +110,81 @@ class CentralScheme:
         n = layout.size
         self.dx_min = float(layout.dx.min())
         self.inv_dx = 1.0 / layout.dx
-        self.plans = [_BatchPlan(b, layout) for b in layout.batches]
-        # work arrays: pressure, physical fluxes (rows A, u, w), face fluxes, next state
+        self._make_plans(layout)
+        self._fix = self._taper_runs(layout)
+        # work arrays: pressure, physical flux v_u, speed flags, face area jumps, face fluxes,
+        # step-start state, next state
         self._p = np.empty(n)
-        self._f = np.empty((3, n))
+        self._f1 = np.empty(n)
+        self._speed_ref = np.zeros(1, dtype=np.int64)  # fastest cell of the last speed()
+        self._flags = np.zeros(2, dtype=np.int64)  # fastest cell of the last step, any w != 0
+        blocks = -(-n // kernels.SPEED_BLOCK)
+        self._fast = np.zeros(blocks * kernels.SPEED_BLOCK, dtype=np.uint8)  # scratch
+        self._D = np.empty(n)  # area jump across the face j | j+1
         self._FL = np.empty((3, n))  # flux through the left face of each cell
         self._FR = np.empty((3, n))  # flux through the right face of each cell
+        self._old = np.empty((3, n))
         self._next = np.empty((3, n))
+        self._stateful = [plan for plan in self.plans if plan.stateful]
+        self._is_first = np.zeros(n, dtype=np.bool_)
+        self._is_last = np.zeros(n, dtype=np.bool_)
+        self._is_first[layout.first] = True
+        self._is_last[layout.last] = True
+        self._is_end = self._is_first | self._is_last
+        self._ends = np.flatnonzero(self._is_end).astype(np.int64)
+
+    def _make_plans(self, lay: Layout) -> None:
+        """Node batches with their traces and fluxes in two flat buffers, and the index maps."""
+        sizes = [b.cell.size for b in lay.batches]
+        self._G = np.empty(6 * sum(sizes))
+        self._F = np.empty(3 * sum(sizes))
+        self.plans = []
+        gidx, sidx = [], []
+        og = of = 0
+        for b, m in zip(lay.batches, sizes):
+            shape = b.cell.shape
+            plan = _BatchPlan(b, lay, g=self._G[og:og + 6 * m].reshape(6, *shape),
+                              out=self._F[of:of + 3 * m].reshape(3, *shape))
+            self.plans.append(plan)
+            cell = plan.cell.ravel()
+            k = np.arange(m)
+            gidx.append(np.stack([cell, og + k, np.full(m, m)]))
+            sidx.append(np.stack([cell, of + k, np.full(m, m), plan.orientation.ravel()]))
+            og += 6 * m
+            of += 3 * m
+        self._gidx = np.ascontiguousarray(np.hstack(gidx) if gidx else np.zeros((3, 0)),
+                                          dtype=np.int64)
+        self._sidx = np.ascontiguousarray(np.hstack(sidx) if sidx else np.zeros((4, 0)),
+                                          dtype=np.int64)
+
+    @staticmethod
+    def _taper_runs(lay: Layout) -> np.ndarray:
+        """Runs ``[start, stop)`` of faces ``j | j+1`` inside a vessel where the tube law changes."""
+        same = ((lay.A0[:-1] == lay.A0[1:]) & (lay.beta[:-1] == lay.beta[1:])
+                & (lay.A_c[:-1] == lay.A_c[1:]) & (lay.p_ext[:-1] == lay.p_ext[1:]))
+        inside = lay.vessel_of_cell[:-1] == lay.vessel_of_cell[1:]
+        flag = np.concatenate([[False], ~same & inside, [False]]).astype(np.int8)
+        edges = np.flatnonzero(np.diff(flag))
+        return np.ascontiguousarray(edges.reshape(-1, 2), dtype=np.int64)
+
+    def _interior(self, U):
+        """Pressure, physical fluxes, face area jumps and the traces of all batches; ``lam``."""
+        lay = self.layout
+        return kernels.interior_fluxes(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.catheter,
+                                       lay.rho, self._fix, self._flags, self._p, self._f1,
+                                       self._fast, self._D, self._old, self._gidx, self._G)
 
     def initialise(self, U: np.ndarray) -> None:
         """Hand the traces of the initial state to every node condition (:meth:`NodeCondition.initialise`)."""
-        lay = self.layout
-        lam = self.speed(U)
-        kernels.interior_fluxes(U[0], U[1], U[2], lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
-                                lam, self._p, self._f, self._FL, self._FR)
+        lam = self._interior(U)
         for plan in self.plans:
-            kernels.gather(U, self._f, self._p, plan.cell, plan.g)
             plan.condition.initialise(plan.traces(lam, 0.0))
 
     def speed(self, U: np.ndarray) -> float:
         """Relaxation speed ``max(|u| + c, |w|)`` over all cells (paper (20))."""
         lay = self.layout
-        return kernels.speed(U[0], U[1], U[2], lay.beta, lay.A_c, lay.catheter, lay.rho)
+        return kernels.speed(U[0], U[1], U[2], lay.beta, lay.A_c, lay.catheter, lay.rho,
+                             self._speed_ref, self._fast)
 
     def face_fluxes(self, U: np.ndarray, lam: float, t: float):
         """Fluxes through the left and right face of every cell, ``(FL, FR)``, shape ``(3, cells)``.
@@ -113,14 +193,11 @@ class CentralScheme:
         node fluxes (18).  A second-order variant changes only the face values
         fed to both.
         """
-        lay = self.layout
-        FL, FR, f, p = self._FL, self._FR, self._f, self._p
-        kernels.interior_fluxes(U[0], U[1], U[2], lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
-                                lam, p, f, FL, FR)
+        FL, FR = self._FL, self._FR
+        self._interior(U)
+        kernels.central_fluxes(U, self._f1, self._D, lam, FL, FR)
         for plan in self.plans:
-            kernels.gather(U, f, p, plan.cell, plan.g)
-            F_A, F_u, H = plan.fluxes(lam, t)
-            kernels.scatter(FL, FR, plan.cell, plan.orientation, F_A, F_u, H)
+            kernels.scatter(FL, FR, plan.cell, plan.orientation, *plan.fluxes(lam, t))
         return FL, FR
 
     def step(self, U: np.ndarray, t: float, dt_max: float) -> tuple[float, float]:
@@ -129,18 +206,24 @@ class CentralScheme:
         If the new state is not admissible, :class:`SimulationError` is raised
         and ``U`` is left at the last good state.
         """
-        lam = self.speed(U)
-        if not (np.isfinite(lam) and lam > 0.0):
+        lam = self._interior(U)
+        if not (lam > 0.0 and lam < _INF):
             self._raise_state(U, t, "non-finite state")
-        dt = min(self.cfl * self.dx_min / lam, dt_max)
-        FL, FR = self.face_fluxes(U, lam, t)
-        bad = kernels.update(U, FL, FR, self.inv_dx, self.layout.K_R, dt, self._next)
-        if bad >= 0:
-            self._raise_state(self._next, t, "")
+        dt = self.cfl * self.dx_min / lam
+        if dt > dt_max:
+            dt = dt_max
         for plan in self.plans:
-            if plan.stateful:
-                plan.condition.advance(plan.traces(lam, t), plan.flux_A, dt)
-        U[...] = self._next
+            plan.fluxes(lam, t)
+        old = self._old
+        if not kernels.advance_cells(U, self._f1, self._D, lam, dt, self.inv_dx, self.layout.K_R,
+                                     self._flags, self._ends, self._is_end, self._is_first,
+                                     self._is_last, self._sidx, self._F, self._FL, self._FR, old):
+            bad = U.copy()
+            rows = 3 if self._flags[1] else 2  # the w row is untouched if it is zero
+            U[:rows] = old[:rows]
+            self._raise_state(bad, t, "")
+        for plan in self._stateful:
+            plan.condition.advance(plan.traces(lam, t), plan.flux_A, dt)
         return dt, lam
 
     def check(self, U: np.ndarray, t: float) -> None:
@@ -160,23 +243,45 @@ class CentralScheme:
 class MUSCLScheme(CentralScheme):
     r"""Second-order relaxation central scheme: MUSCL reconstruction + Heun (SSP-RK2).
 
-    Face values come from limited slopes of ``(p, u, w)`` (pressure rather than
-    area keeps rest states exactly at rest across taper and property jumps);
-    the relaxation variables of a face are the physical fluxes of its values,
-    so node conditions receive equilibrium traces, extrapolated to the vessel
-    end and limited.  Cells next to a node use the one-sided difference towards
-    the interior, so junctions, boundaries and the catheter tip stay second
-    order for smooth flow.  Time integration is Heun's method with the
-    relaxation speed ``lam^n`` of the step start (raised for the second stage
-    if the predictor is faster); lumped node state is integrated with the same
-    two stages.
+    *Reconstruction* (:func:`vesselnet.kernels.reconstruct`): slopes of
+    ``(p, u)`` limited (minmod or MC) in the characteristic variables
+    ``W+- = u +- p/(rho c)`` of each cell, and of the catheter velocity ``w``;
+    face areas from the face pressures (pressure rather than area keeps rest
+    states exactly at rest across taper and property jumps).  Limiting
+    ``(p, u)`` componentwise instead grows new oscillations at Riemann
+    problems.  The relaxation variables of a face are the physical fluxes of
+    its values, so node conditions receive equilibrium traces.
+
+    *Cells next to a node* take the one-sided difference towards the interior
+    (a second-order extrapolation to the vessel end); the node condition is
+    solved with these traces, the ghost state of every end is recovered from
+    its flux, ``q* = q + s (F - f(q)) / lam``, and the end cell's slope is
+    limited so that its trace does not overshoot the ghost
+    (:func:`vesselnet.kernels.limit_ends`); then the node is solved again
+    with the limited traces.  For smooth flow the ghost equals the trace to
+    O(dx^2), so junctions, boundaries and the catheter tip keep second order;
+    at a discontinuity next to a node (a Riemann problem at a junction, the
+    insertion of a catheter) the unlimited extrapolation would overshoot.  If
+    the first solve of a batch fails, its end cells fall back to cell-average
+    traces (the first-order scheme) for that stage.  Neumann ends skip the
+    first solve (their ghost is the trace: the limiting is void).
+
+    *Time integration*: Heun's method, the first stage at ``t`` with the
+    relaxation speed ``lam`` of the step start, the second at ``t + dt`` with
+    ``max(lam, speed of the predictor)``.  Lumped node state (a Windkessel's
+    capacitor pressure) is advanced over the first stage to feed the second
+    stage, and then once more from the step-start state over ``dt`` with the
+    mean of the two stages' end fluxes -- the volume the vessel update passes
+    through the end.  For an ``advance`` that integrates exactly with the
+    flux frozen this is second order; averaging two advances like the vessel
+    states would be first order.
 
     Parameters
     ----------
     layout : Layout
     cfl : float
-        Courant number; 0.5 is the TVD bound of MUSCL with a forward-Euler
-        stage and therefore of Heun's method.
+        Courant number; 0.5 (default) is the TVD bound of MUSCL with a
+        forward-Euler stage and therefore of Heun's method (docs/orders.md).
     limiter : {'minmod', 'mc'}
     """
 
@@ -191,30 +296,47 @@ class MUSCLScheme(CentralScheme):
         self._last = np.zeros(n, dtype=np.bool_)
         self._first[layout.first] = True
         self._last[layout.last] = True
+        # work arrays: cell pressure, slopes (p, u, w), face values, their pressures and
+        # physical fluxes, stage state
+        self._pc = np.empty(n)
+        self._S = np.empty((3, n))
         self._UL = np.empty((3, n))
         self._UR = np.empty((3, n))
+        self._pL = np.empty(n)
         self._pR = np.empty(n)
+        self._fL = np.empty((3, n))
         self._fR = np.empty((3, n))
         self._stage = np.empty((3, n))
+        from .nodes.neumann import Neumann
+
+        self._limit_plans = [p for p in self.plans if not isinstance(p.condition, Neumann)]
 
     def face_fluxes(self, U, lam, t):
         lay = self.layout
-        UL, UR, FL, FR = self._UL, self._UR, self._FL, self._FR
-        kernels.reconstruct(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, self._first, self._last,
-                            self.limiter, UL, UR)
+        UL, UR, FL, FR, pc, S = self._UL, self._UR, self._FL, self._FR, self._pc, self._S
+        kernels.reconstruct(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho, self._first,
+                            self._last, self.limiter, pc, S, UL, UR)
+        # limit the end cells' slopes against the ghost states of a first node solve
+        for plan in self._limit_plans:
+            kernels.gather_faces(UL, UR, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
+                                 plan.cell, plan.orientation, plan.g)
+            try:
+                F_A, F_u, H = plan.fluxes(lam, t)
+            except SimulationError:
+                kernels.face_zero_slopes(U, pc, lay.A0, lay.beta, lay.A_c, lay.p_ext, plan.cell,
+                                         S, UL, UR)
+                continue
+            kernels.limit_ends(plan.g, F_A, F_u, H, plan.cell, plan.orientation, self._first,
+                               self._last, U, pc, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
+                               lam, S, UL, UR)
         kernels.face_fluxes(UL, UR, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho, lam,
-                            self._p, self._pR, self._f, self._fR, FL, FR)
+                            self._pL, self._pR, self._fL, self._fR, FL, FR)
         for plan in self.plans:
-            kernels.gather_faces(UL, UR, self._f, self._fR, self._p, self._pR, plan.cell,
-                                 plan.orientation, plan.g)
+            kernels.gather_faces(UL, UR, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
+                                 plan.cell, plan.orientation, plan.g)
             F_A, F_u, H = plan.fluxes(lam, t)
             kernels.scatter(FL, FR, plan.cell, plan.orientation, F_A, F_u, H)
         return FL, FR
-
-    def _advance_nodes(self, lam, t, dt):
-        for plan in self.plans:
-            if plan.stateful:
-                plan.condition.advance(plan.traces(lam, t), plan.flux_A, dt)
 
     def step(self, U, t, dt_max):
         lam = self.speed(U)
@@ -222,27 +344,40 @@ class MUSCLScheme(CentralScheme):
             self._raise_state(U, t, "non-finite state")
         dt = min(self.cfl * self.dx_min / lam, dt_max)
         lay = self.layout
-        saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in self.plans]
-        # stage 1: predictor U1 = U + dt L(U)
-        U1 = self._next
-        FL, FR = self.face_fluxes(U, lam, t)
-        bad = kernels.update(U, FL, FR, self.inv_dx, lay.K_R, dt, U1)
-        if bad >= 0:
-            self._raise_state(U1, t, "")
-        self._advance_nodes(lam, t, dt)
-        # stage 2: U2 = U1 + dt L(U1), then U <- (U + U2) / 2
-        lam2 = max(lam, self.speed(U1))
-        U2 = self._stage
-        FL, FR = self.face_fluxes(U1, lam2, t + dt)
-        bad = kernels.update(U1, FL, FR, self.inv_dx, lay.K_R, dt, U2)
-        if bad >= 0:
-            self._raise_state(U2, t, "")
-        self._advance_nodes(lam2, t + dt, dt)
-        for plan, old in zip(self.plans, saved):
-            for k, v in old.items():
-                plan.condition.state[k][...] = 0.5 * (v + plan.condition.state[k])
-        U2 += U
-        U2 *= 0.5
-        self.check(U2, t)  # reports the last good time
+        stateful = [p for p in self.plans if p.stateful]
+        saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in stateful]
+        try:
+            # stage 1: predictor U1 = U + dt L(U, t)
+            U1 = self._next
+            FL, FR = self.face_fluxes(U, lam, t)
+            bad = kernels.update(U, FL, FR, self.inv_dx, lay.K_R, dt, U1)
+            if bad >= 0:
+                self._raise_state(U1, t, "")
+            F0 = [p.flux_A.copy() for p in stateful]
+            for p in stateful:
+                p.condition.advance(p.traces(lam, t), p.flux_A, dt)
+            # stage 2: U2 = U1 + dt L(U1, t + dt), then U <- (U + U2) / 2
+            lam2 = max(lam, self.speed(U1))
+            U2 = self._stage
+            FL, FR = self.face_fluxes(U1, lam2, t + dt)
+            bad = kernels.update(U1, FL, FR, self.inv_dx, lay.K_R, dt, U2)
+            if bad >= 0:
+                self._raise_state(U2, t, "")
+            U2 += U
+            U2 *= 0.5
+            self.check(U2, t)  # reports the last good time
+        except BaseException:
+            self._restore(stateful, saved)
+            raise
+        # lumped node state: from the step start, with the mean end flux of the two stages
+        self._restore(stateful, saved)
+        for p, F in zip(stateful, F0):
+            p.condition.advance(p.traces(lam2, t + dt), 0.5 * (F + p.flux_A), dt)
         U[...] = U2
         return dt, lam
+
+    @staticmethod
+    def _restore(plans, saved):
+        for p, old in zip(plans, saved):
+            for k, v in old.items():
+                p.condition.state[k][...] = v

@@ -168,6 +168,7 @@ __all__ = [
     "dump_network",
     "SHIPPED_NETWORKS",
     "regenerate_shipped",
+    "converged_cycles",
 ]
 
 #: Constants of openBF's empirical wall-thickness law ``h = R (a e^{bR} + c e^{dR})`` [-, 1/m].
@@ -496,6 +497,9 @@ class _Converter:
             self.add(("solver", "jump"), f"jump must be >= 2, got {jump}", "an integer >= 2")
             jump = 100
         if self.cycles is not None:
+            if cycles is not None and float(self.cycles) != cycles:
+                self.notes.append(f"run length {int(self.cycles)} cycles instead of the "
+                                  f"model's cycles = {cycles:g}")
             cycles = float(self.cycles)
         elif cycles is None:
             self.add(("solver", "cycles"), "missing required key 'cycles'",
@@ -1203,13 +1207,17 @@ class ShippedNetwork:
     """A network file of the repository made by this converter.
 
     ``out`` is relative to the repository's ``networks/`` folder, ``model``
-    to the shared ``reference-data/`` folder; ``options`` go to
+    and ``conv`` to the shared ``reference-data/`` folder; ``options`` go to
     :func:`convert_file`.
     """
 
     out: str
     model: str
     options: Mapping = field(default_factory=dict)
+    #: openBF's ``.conv`` file of the run that produced the reference results,
+    #: relative to ``reference-data/``: the network then runs as many cycles
+    #: as openBF did (:func:`converged_cycles`) instead of the model's cap.
+    conv: str | None = None
 
 
 _BOILEAU = ("Boileau E et al., A benchmark study of numerical schemes for one-dimensional "
@@ -1224,14 +1232,14 @@ SHIPPED_NETWORKS = (
                        "periodic inflow and a three-element windkessel. openBF's converged "
                        "last cycle is in shared/reference-data/openbf-results-single-artery "
                        "(code-to-code reference; compare at mid-vessel).",
-                   }),
+                   }, conv="openbf-results-single-artery/single-artery.conv"),
     ShippedNetwork("openbf/bifurcation.yaml",
                    "openbf-results-bifurcation/bifurcation.yml", {
                        "description": "openBF's regression case test/bifurcation (openBF 1.5, "
                        "Apache-2.0): an aorta splitting into two identical iliacs, each with a "
                        "three-element windkessel; static-pressure junction. openBF's last cycle "
                        "is in shared/reference-data/openbf-results-bifurcation.",
-                   }),
+                   }, conv="openbf-results-bifurcation/bifurcation.conv"),
     ShippedNetwork("openbf/conjunction.yaml",
                    "openbf-results-conjunction/conjunction.yml", {
                        "description": "openBF's regression case test/conjunction (openBF 1.5, "
@@ -1239,7 +1247,7 @@ SHIPPED_NETWORKS = (
                        "joined with total-pressure continuity as openBF does, non-reflecting "
                        "outlet (Rt = 0). openBF's last cycle is in "
                        "shared/reference-data/openbf-results-conjunction.",
-                   }),
+                   }, conv="openbf-results-conjunction/conjunction.conv"),
     ShippedNetwork("openbf/aspirator.yaml",
                    "openbf-results-aspirator/aspirator.yml", {
                        "description": "openBF's regression case test/aspirator (openBF 1.5, "
@@ -1248,14 +1256,14 @@ SHIPPED_NETWORKS = (
                        "constant 1 ml/s out (its table has period 1.0 s, in1's 1.1 s); "
                        "non-reflecting outlet. openBF's last cycle is in "
                        "shared/reference-data/openbf-results-aspirator.",
-                   }),
+                   }, conv="openbf-results-aspirator/aspirator.conv"),
     ShippedNetwork("openbf/adan56.yaml", "openbf-results-adan56/adan56.yml", {
         "description": "ADAN56 (Blanco et al. 2015, as in Boileau et al. 2015), the openBF 1.x / "
         "jaxFlowSim non-tapered variant (radius = Boileau's Rp, Pext = 0, profile 9): 77 "
         "segments, 30 bifurcations, 16 conjunctions (total pressure) and 31 windkessels. "
         "openBF's converged 16th cycle is in shared/reference-data/openbf-results-adan56 "
         "(code-to-code reference).",
-    }),
+    }, conv="openbf-results-adan56/adan56.conv"),
     ShippedNetwork("boileau2015/cca.yaml", "boileau2015-common-carotid/cca.yaml", {
         "name": "boileau2015-cca",
         "description": f"{_BOILEAU}, benchmark 2: a common carotid artery with a periodic "
@@ -1330,6 +1338,37 @@ SHIPPED_NETWORKS = (
 )
 
 
+_CONV = re.compile(r"(?:(Converged) after (\d+) iterations?|Not converged after (\d+) cycles?)")
+
+
+def converged_cycles(path) -> int:
+    """Cardiac cycles that openBF 1.x simulated, read from its ``<project>.conv`` file.
+
+    openBF writes "Converged after N iterations" when the cycle-to-cycle
+    change fell below its tolerance after N comparisons: the first comparison
+    is made at the end of cycle 2, so it ran ``N + 1`` cycles (and its
+    ``.last`` files hold cycle ``N + 1``).  "Not converged after N cycles"
+    means it stopped at its ``cycles`` cap N.
+
+    >>> import tempfile, pathlib
+    >>> f = pathlib.Path(tempfile.mkdtemp()) / "x.conv"
+    >>> _ = f.write_text("Converged after 15 iterations")
+    >>> converged_cycles(f)
+    16
+
+    Raises
+    ------
+    ValueError
+        If the file holds neither sentence.
+    """
+    text = Path(path).read_text(encoding="utf-8")
+    m = _CONV.search(text)
+    if m is None:
+        raise ValueError(f"{path}: not an openBF .conv file (expected 'Converged after N "
+                         f"iterations'), got {text.strip()[:80]!r}")
+    return int(m.group(2)) + 1 if m.group(1) else int(m.group(3))
+
+
 def _default_reference_dir() -> Path:
     env = os.environ.get("VESSELNET_REFERENCE_DATA")
     if env:
@@ -1363,9 +1402,11 @@ def regenerate_shipped(reference_dir=None, networks_dir=None, *, only=None) -> l
     for item in SHIPPED_NETWORKS:
         if only is not None and item.out not in only:
             continue
+        options = dict(item.options)
+        if item.conv is not None:
+            options["cycles"] = converged_cycles(ref / item.conv)
         written.append(convert_file(ref / item.model, nets / item.out,
-                                    source=f"shared/reference-data/{item.model}",
-                                    **dict(item.options)))
+                                    source=f"shared/reference-data/{item.model}", **options))
     return written
 
 

@@ -31,11 +31,19 @@ default)::
       tip: {type: catheter-tip}
     solver: {order: 1, cfl: 0.9, limiter: minmod}
     run: {t_end: 0.1, save_at: [0.05, 0.1], probes: [{vessel: proximal, position: 5.0}]}
+    # periodic runs (all optional): record probes every 1 ms instead of every step, run at
+    # most 10 cycles of 1.1 s (t_end = 11) and stop after the first cycle that differs
+    # from the one before by less than 1e-3 (see vesselnet.simulation)
+    #   run: {probe_interval: 1.0e-3, cycles: 10, period: 1.1,
+    #         until_periodic: {tolerance: 1.0e-3, quantity: p, min_cycles: 2}}
 
 The normalised :attr:`Document.data` has every key above: ``radius`` is
 ``{"proximal": r, "distal": r}``, ``wall`` holds the keys given (floats),
 ``catheter`` and ``friction`` are ``None`` when absent, every vessel has a
-full ``initial`` mapping, and each node is ``{"type": str, "params": dict}``
+full ``initial`` mapping, ``run`` has every key (``t_end`` filled in as
+``cycles * period`` when only those are given; ``probe_interval``, ``cycles``,
+``period`` and ``until_periodic`` ``None`` when absent; ``until_periodic``
+with its defaults filled in), and each node is ``{"type": str, "params": dict}``
 with all declared parameters of its type (``signal`` parameters parsed into
 :class:`vesselnet.signals.Signal` objects).  An optional key given as
 ``null``/``None`` counts as absent.
@@ -174,8 +182,19 @@ _CATHETER = {
 }
 _FRICTION = {"profile": _num("order of the velocity profile", minimum=-2,
                              exclusive_minimum=True)}
-_RUN_KEYS = ("t_end", "save_at", "probes")
+_RUN_KEYS = ("t_end", "save_at", "probes", "probe_interval", "cycles", "period",
+             "until_periodic")
 _T_END = _num("end time", "time", default=None, **_POSITIVE)
+_CYCLES = Param("integer", "number of cycles (t_end = cycles * period)", default=None,
+                minimum=1)
+_PERIOD = _num("period of a cycle", "time", default=None, **_POSITIVE)
+_PROBE_INTERVAL = _num("interval between probe samples", "time", default=None, **_POSITIVE)
+_PERIODIC_KEYS = ("tolerance", "quantity", "min_cycles")
+_TOLERANCE = _num("largest relative difference between two consecutive cycles",
+                  **_POSITIVE)
+_MIN_CYCLES = Param("integer", "cycles to run at least", default=2, minimum=2)
+#: relative tolerance of ``t_end == cycles * period``
+_T_END_RTOL = 1e-9
 _SAVE_AT = _num("save time", "time", minimum=0)
 _PROBE_KEYS = ("vessel", "position")
 
@@ -188,7 +207,9 @@ _DESCRIBE = {
     "nodes": "a mapping of node names to {type: ..., parameters}",
     "initial": "a mapping {pressure: p, velocity: u}",
     "solver": "a mapping {order: 1 or 2, cfl: (0, 1], limiter: minmod or mc}",
-    "run": "a mapping {t_end: T, save_at: [t, ...], probes: [{vessel, position}, ...]}",
+    "run": "a mapping {t_end: T, save_at: [t, ...], probes: [{vessel, position}, ...], "
+           "probe_interval: dt, cycles: n, period: T, until_periodic: {tolerance: e}}",
+    "until_periodic": "a mapping {tolerance: e > 0, quantity: p, min_cycles: n >= 2}",
     "from": "a node name",
     "to": "a node name",
     "length": _LENGTH.allowed(),
@@ -523,7 +544,8 @@ class _Checker:
     # -- run -----------------------------------------------------------------------
     def run(self, value, vessels):
         path = ("run",)
-        out = {"t_end": None, "save_at": [], "probes": []}
+        out = {"t_end": None, "save_at": [], "probes": [], "probe_interval": None,
+               "cycles": None, "period": None, "until_periodic": None}
         if value is None:
             return out
         m = self.mapping(value, path, _RUN_KEYS)
@@ -536,7 +558,52 @@ class _Checker:
         probes = m.get("probes")
         if probes is not None:
             out["probes"] = self.probes(probes, path + ("probes",), vessels)
+        out["probe_interval"] = self.param(m, "probe_interval", path, _PROBE_INTERVAL)
+        out["cycles"] = self.param(m, "cycles", path, _CYCLES)
+        out["period"] = self.param(m, "period", path, _PERIOD)
+        if m.get("until_periodic") is not None:
+            out["until_periodic"] = self.until_periodic(m["until_periodic"],
+                                                        path + ("until_periodic",))
+        self.cycles(m, out, path)
         return out
+
+    def until_periodic(self, value, path):
+        from ..result import QUANTITIES
+
+        m = self.mapping(value, path, _PERIODIC_KEYS, ("tolerance",),
+                         what=_DESCRIBE["until_periodic"],
+                         describe={"tolerance": _TOLERANCE.allowed()})
+        if m is None:
+            return _BAD
+        quantity = Param("choice", "quantity compared between cycles", default="p",
+                         choices=tuple(QUANTITIES))
+        return self.params(m, path, {"tolerance": _TOLERANCE, "quantity": quantity,
+                                     "min_cycles": _MIN_CYCLES})
+
+    def cycles(self, m, out, path):
+        """Cross-checks of ``t_end``, ``cycles``, ``period`` and ``until_periodic``."""
+        t_end, cycles, period = out["t_end"], out["cycles"], out["period"]
+        periodic = out["until_periodic"]
+        if cycles is not None and cycles is not _BAD and period is None:
+            self.add(path + ("cycles",), f"cycles: {cycles} needs the period of a cycle",
+                     f"run.period: {_PERIOD.allowed()}")
+        if periodic is not None and periodic is not _BAD:
+            if period is None:
+                self.add(path + ("until_periodic",), "until_periodic needs the period of a "
+                         "cycle", f"run.period: {_PERIOD.allowed()}")
+            if t_end is None and cycles is None:
+                self.add(path + ("until_periodic",), "until_periodic needs a largest number "
+                         "of cycles or an end time",
+                         "run.cycles: an integer >= 1, or run.t_end [time]")
+        if _BAD in (t_end, cycles, period) or cycles is None or period is None:
+            return
+        total = cycles * period
+        if t_end is None:
+            out["t_end"] = total
+        elif abs(t_end - total) > _T_END_RTOL * total:
+            self.add(path + ("t_end",), f"t_end {t_end:g} contradicts cycles * period = "
+                     f"{cycles} * {period:g} = {total:g}",
+                     "give either t_end or cycles (with period), or make them agree")
 
     def save_at(self, value, path):
         if not _is_list(value):

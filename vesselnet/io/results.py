@@ -15,6 +15,16 @@ A saved result is a folder with two files:
 
 Values are in the network's unit system (``units`` in the JSON).  The JSON
 lists the npz key of every array, so readers never have to parse keys.
+:func:`save_result` writes the arrays one at a time and large fields in
+chunks of saved times, so saving a result streamed to disk needs memory
+proportional to the cells, not to the saved times.
+
+A *stream folder* is what ``simulate(..., output=DIR)`` writes while it runs
+(:class:`StreamWriter`, read back by :func:`load_stream`): the raw saved
+states, times, node state and probe samples as ``.npy`` files that grow by
+one row per snapshot (:class:`GrowingArray`) and are valid ``.npy`` files
+after every snapshot, plus ``stream.json``.  ``vesselnet run`` keeps it in the
+``stream`` subfolder of its output folder.
 
 >>> import tempfile, vesselnet
 >>> net = vesselnet.load_network({"name": "tube", "units": "cgs", "blood": {"density": 1.0},
@@ -44,7 +54,8 @@ import numpy as np
 from .. import units as _units
 from ..result import QUANTITIES
 
-__all__ = ["save_result", "load_saved", "FORMAT", "FORMAT_VERSION", "NPZ", "JSON"]
+__all__ = ["save_result", "load_saved", "FORMAT", "FORMAT_VERSION", "NPZ", "JSON",
+           "GrowingArray", "StreamWriter", "load_stream", "STREAM_FORMAT", "STREAM_JSON"]
 
 #: Value of ``format`` in ``results.json``.
 FORMAT = "vesselnet-results"
@@ -52,6 +63,10 @@ FORMAT = "vesselnet-results"
 FORMAT_VERSION = 1
 #: File names inside a results folder.
 NPZ, JSON = "results.npz", "results.json"
+#: Value of ``format`` in ``stream.json`` of a stream folder, its version and file name.
+STREAM_FORMAT, STREAM_VERSION, STREAM_JSON = "vesselnet-stream", 1, "stream.json"
+#: Values per chunk when fields are written to ``results.npz`` (8 MB of float64).
+_CHUNK_VALUES = 1 << 20
 
 _DESCRIPTIONS = {
     "A": "net section area (blood only)",
@@ -118,12 +133,23 @@ def save_result(result, directory, *, error: str | None = None) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     net = result.network
     system = _units.unit_system(net.units)
-    arrays: dict[str, np.ndarray] = {}
+    # key -> array, or a callable yielding (shape, chunks along the first axis); nothing
+    # large is computed before it is written
+    arrays: dict[str, Any] = {}
 
     def put(key, value):
         if key in arrays:
             raise ValueError(f"two arrays would be saved as {key!r}; rename the vessel or node")
-        arrays[key] = np.asarray(value)
+        arrays[key] = value if callable(value) else np.asarray(value)
+
+    def chunked_field(vessel, q, cells):
+        def produce():
+            n = len(result.times)
+            step = max(1, _CHUNK_VALUES // max(cells, 1))
+            chunks = (result.field(vessel, q, index=slice(i, min(i + step, n)))
+                      for i in range(0, n, step))
+            return (n, cells), chunks
+        return produce
 
     put("times", np.asarray(result.times, dtype=float))
     vessels = []
@@ -132,7 +158,7 @@ def save_result(result, directory, *, error: str | None = None) -> list[Path]:
         fields = {}
         for q in QUANTITIES:
             key = f"{name}/{q}"
-            put(key, result.field(v.name, q))
+            put(key, chunked_field(v.name, q, v.cells))
             fields[q] = key
         put(f"x/{name}", result.x(v.name))
         vessels.append({
@@ -173,7 +199,9 @@ def save_result(result, directory, *, error: str | None = None) -> list[Path]:
         "times": {"key": "times", "count": int(len(result.times)), "unit": system.label("time")},
         "complete": error is None,
         "error": error,
-        "run": {"t_end": t_end, "save_at": list(net.run.get("save_at", []))},
+        "run": {"t_end": t_end, "save_at": list(net.run.get("save_at", [])),
+                **{k: net.run.get(k) for k in ("cycles", "period", "probe_interval",
+                                               "until_periodic")}},
         "stats": dict(result.stats),
         "vessels": vessels,
         "node_state": node_state,
@@ -181,10 +209,37 @@ def save_result(result, directory, *, error: str | None = None) -> list[Path]:
     }
     npz, js = out / NPZ, out / JSON
     tmp = out / (NPZ + ".tmp.npz")
-    np.savez_compressed(tmp, **arrays)
+    _write_npz(tmp, arrays)
     os.replace(tmp, npz)
     js.write_text(json.dumps(_jsonable(meta), indent=2) + "\n", encoding="utf-8")
     return [npz, js]
+
+
+def _write_npz(path, arrays) -> None:
+    """Write ``arrays`` like ``numpy.savez_compressed``, one array and chunk at a time.
+
+    A value is an array or a callable returning ``(shape, chunks)``, the chunks
+    being consecutive pieces along the first axis of a float64 array.
+    """
+    import zipfile
+
+    fmt = np.lib.format
+    with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_DEFLATED, allowZip64=True) as zf:
+        for key, value in arrays.items():
+            with zf.open(key + ".npy", "w", force_zip64=True) as f:
+                if not callable(value):
+                    fmt.write_array(f, np.asanyarray(value), allow_pickle=False)
+                    continue
+                shape, chunks = value()
+                fmt.write_array_header_1_0(f, {"descr": fmt.dtype_to_descr(np.dtype("<f8")),
+                                               "fortran_order": False, "shape": tuple(shape)})
+                rows = 0
+                for chunk in chunks:
+                    chunk = np.ascontiguousarray(chunk, dtype="<f8")
+                    rows += chunk.shape[0]
+                    f.write(chunk.tobytes())
+                if rows != shape[0]:  # pragma: no cover - a bug in a producer
+                    raise RuntimeError(f"{key}: wrote {rows} rows of {shape[0]}")
 
 
 def load_saved(directory) -> dict:
@@ -231,3 +286,239 @@ def load_saved(directory) -> dict:
                        for p in meta["probes"]},
         }
     return out
+
+
+# --------------------------------------------------------------------------- stream folders
+
+class GrowingArray:
+    """A float64 ``.npy`` file that grows by rows along its first axis.
+
+    The header has a fixed size (:attr:`HEADER` bytes, padded with spaces, as
+    the ``.npy`` format allows), so it is rewritten in place with the new row
+    count on every :meth:`flush`; the file is then a valid ``.npy`` file of
+    shape ``(rows,) + row_shape`` holding every row appended so far.  Rows are
+    buffered in memory up to :attr:`BUFFER` bytes (and one row).
+
+    Parameters
+    ----------
+    path : str or path-like
+        File to create (replaced if it exists).
+    row_shape : tuple of int
+        Shape of one row.
+    """
+
+    #: Bytes of the header (a multiple of 64, as numpy aligns it).
+    HEADER = 256
+    #: Bytes buffered before they are written.
+    BUFFER = 1 << 20
+    _DESCR = "<f8"
+
+    def __init__(self, path, row_shape=()):
+        self.path = Path(path)
+        self.row_shape = tuple(int(n) for n in row_shape)
+        self.rows = 0
+        self._pending = 0
+        self._buffer = bytearray()
+        self._file = open(self.path, "w+b")
+        self._write_header()
+
+    def _header(self) -> bytes:
+        text = ("{'descr': '%s', 'fortran_order': False, 'shape': %r, }"
+                % (self._DESCR, (self.rows, *self.row_shape)))
+        room = self.HEADER - 10 - 1 - len(text)
+        if room < 0:  # pragma: no cover - needs > 10^60 rows
+            raise ValueError(f"{self.path}: shape too large for the fixed header")
+        return (b"\x93NUMPY\x01\x00" + (self.HEADER - 10).to_bytes(2, "little")
+                + text.encode("latin1") + b" " * room + b"\n")
+
+    def _write_header(self) -> None:
+        self._file.seek(0)
+        self._file.write(self._header())
+        self._file.seek(0, os.SEEK_END)
+
+    def append(self, row) -> None:
+        """Append one row (copied; any array of ``row_shape``)."""
+        row = np.asarray(row, dtype=self._DESCR)
+        if row.shape != self.row_shape:
+            raise ValueError(f"{self.path.name}: row of shape {row.shape}, expected "
+                             f"{self.row_shape}")
+        self._buffer += row.tobytes()
+        self._pending += 1
+        if len(self._buffer) >= self.BUFFER:
+            self.flush()
+
+    def flush(self) -> None:
+        """Write the buffered rows and the new row count; the file is then complete."""
+        if self._file.closed:
+            return
+        if self._pending:
+            self._file.write(self._buffer)
+            self.rows += self._pending
+            self._buffer.clear()
+            self._pending = 0
+            self._write_header()
+        self._file.flush()
+
+    def close(self) -> None:
+        """Flush and close the file."""
+        self.flush()
+        self._file.close()
+
+    def __len__(self) -> int:
+        return self.rows + self._pending
+
+
+def _read_npy(path):
+    """``path`` memory-mapped read-only (read into memory where numpy cannot map it)."""
+    try:
+        return np.load(path, mmap_mode="r", allow_pickle=False)
+    except ValueError:  # older numpy: an array without data cannot be mapped
+        return np.load(path, allow_pickle=False)
+
+
+class StreamWriter:
+    """Writes the snapshots and probe samples of a run into a stream folder.
+
+    Files (float64 ``.npy``, each growing by rows, see :class:`GrowingArray`):
+
+    ``times.npy`` ``(T,)``
+        saved times [time];
+    ``states.npy`` ``(T, 3, cells)``
+        the flat state ``(A, u, w)`` at the saved times (vessels are blocks
+        of cells in file order: ``offset``, ``cells`` in ``stream.json``);
+    ``node_state.npy`` ``(T, K)``
+        lumped node state, column ``k`` is ``node_state[k]`` of the JSON;
+    ``probe_t.npy`` ``(S,)`` and ``probe_values.npy`` ``(S, 3, P, 2)``
+        probe sample times [time] and ``(A, u, w)`` at the two cells
+        around each probe (``cells``, linear ``weight`` of the second one in
+        ``stream.json``).
+
+    ``stream.json`` describes them (format ``vesselnet-stream``), is written
+    when the writer opens (``complete: false``) and again by :meth:`close`
+    with the run statistics.
+
+    Parameters
+    ----------
+    directory : str or path-like
+        Created if missing; stream files in it are replaced.
+    network : Network
+    layout : Layout
+    node_state : list of str
+        Names ``"node.var"`` of the node state columns.
+    probes : list of (str, float, int, int, float)
+        ``(vessel, position, first cell, second cell, weight)``; cells are
+        flat indices.
+    """
+
+    FILES = ("times.npy", "states.npy", "node_state.npy", "probe_t.npy", "probe_values.npy")
+
+    def __init__(self, directory, network, layout, node_state, probes):
+        self.directory = Path(directory)
+        self.directory.mkdir(parents=True, exist_ok=True)
+        d = self.directory
+        n = layout.size
+        self.times = GrowingArray(d / "times.npy")
+        self.states = GrowingArray(d / "states.npy", (3, n))
+        self.node_state = GrowingArray(d / "node_state.npy", (len(node_state),))
+        self.probe_t = GrowingArray(d / "probe_t.npy")
+        self.probe_values = GrowingArray(d / "probe_values.npy", (3, len(probes), 2))
+        self._arrays = (self.times, self.states, self.node_state, self.probe_t,
+                        self.probe_values)
+        self.meta = {
+            "format": STREAM_FORMAT, "format_version": STREAM_VERSION,
+            "network": {"name": network.name, "source": network.source, "cells": n},
+            "units": network.units,
+            "files": {f[:-4]: f for f in self.FILES},
+            "vessels": [{"name": v.name, "offset": int(layout.block(v.name).start),
+                         "cells": v.cells} for v in network.vessels],
+            "node_state": list(node_state),
+            "probes": [{"vessel": v, "position": float(x), "cells": [int(i0), int(i1)],
+                        "weight": float(w)} for v, x, i0, i1, w in probes],
+            "complete": False, "error": None, "stats": {},
+        }
+        self._write_meta()
+
+    def _write_meta(self) -> None:
+        tmp = self.directory / (STREAM_JSON + ".tmp")
+        tmp.write_text(json.dumps(_jsonable(self.meta), indent=2) + "\n", encoding="utf-8")
+        os.replace(tmp, self.directory / STREAM_JSON)
+
+    def snapshot(self, t, U, node_values) -> None:
+        """Append a saved state ``U`` (3, cells) at time ``t`` and flush every file."""
+        self.states.append(U)
+        self.node_state.append(node_values)
+        self.times.append(t)  # last: a reader that sees the time sees the state
+        self.flush()
+
+    def probe(self, t, values) -> None:
+        """Append one probe sample: ``values`` of shape (3, P, 2) at time ``t``."""
+        self.probe_values.append(values)
+        self.probe_t.append(t)
+
+    def flush(self) -> None:
+        for a in self._arrays:
+            a.flush()
+
+    def close(self, stats=None, error=None) -> None:
+        """Flush and close the files; record ``stats`` and completion in ``stream.json``."""
+        for a in self._arrays:
+            a.close()
+        self.meta["stats"] = dict(stats or {})
+        self.meta["complete"] = error is None
+        self.meta["error"] = error
+        self._write_meta()
+
+
+def load_stream(directory) -> dict:
+    """Read a stream folder (written by ``simulate(..., output=DIR)``), memory-mapped.
+
+    Parameters
+    ----------
+    directory : str or path-like
+
+    Returns
+    -------
+    dict
+        ``meta``: ``stream.json``; ``times``: ``(T,)`` [time]; ``states``:
+        ``(T, 3, cells)`` read-only memory map of ``(A, u, w)``; ``node_state``:
+        ``{"node.var": (T,)}``; ``probes``: ``{(vessel, position): (t, {"A", "u",
+        "w": (S, 2)})}`` at the two cells around the probe (as
+        :attr:`vesselnet.Result.probes`).  Rows past the shortest of
+        ``times``/``states``/``node_state`` (a run killed mid-snapshot) are
+        dropped.
+
+    Raises
+    ------
+    FileNotFoundError
+        If ``stream.json`` or a file is missing.
+    ValueError
+        If the folder is not a stream folder (or a newer version of it).
+    """
+    folder = Path(directory)
+    meta = json.loads((folder / STREAM_JSON).read_text(encoding="utf-8"))
+    if meta.get("format") != STREAM_FORMAT:
+        raise ValueError(f"{folder / STREAM_JSON}: not a vesselnet stream folder "
+                         f"(format {meta.get('format')!r})")
+    if int(meta.get("format_version", 0)) > STREAM_VERSION:
+        raise ValueError(f"{folder / STREAM_JSON}: stream format version "
+                         f"{meta['format_version']} is newer than this vesselnet reads "
+                         f"({STREAM_VERSION})")
+    files = meta["files"]
+    times = np.array(_read_npy(folder / files["times"]))
+    states = _read_npy(folder / files["states"])
+    node = _read_npy(folder / files["node_state"])
+    T = min(len(times), len(states), len(node))
+    probe_t = np.array(_read_npy(folder / files["probe_t"]))
+    values = _read_npy(folder / files["probe_values"])
+    S = min(len(probe_t), len(values))
+    probes = {}
+    for j, p in enumerate(meta["probes"]):
+        probes[(p["vessel"], float(p["position"]))] = (
+            probe_t[:S], {q: values[:S, k, j, :] for k, q in enumerate("Auw")})
+    return {
+        "meta": meta,
+        "times": times[:T],
+        "states": states[:T],
+        "node_state": {k: node[:T, i] for i, k in enumerate(meta["node_state"])},
+        "probes": probes,
+    }

@@ -16,9 +16,11 @@ Contract of a node condition (subclass of :class:`NodeCondition`):
    In the relaxation framework the flux of an end equals the relaxation
    variables ``(v_A, v_u)`` of its ghost state (numerics.md section 2).
 3. For speed, a built-in type may instead provide ``kernel``, a compiled
-   (numba) batch solver with the signature of :meth:`NodeCondition.kernel_call`;
-   its Python :meth:`solve` is then the same kernel, so there is one
-   implementation of the physics.  User-defined conditions need none of this.
+   (numba) batch solver with the signature of :meth:`NodeCondition.kernel_call`
+   that writes the fluxes into a preallocated array; its Python :meth:`solve`
+   is then the same kernel, so there is one implementation of the physics.
+   User-defined conditions need none of this (their Python path is slower:
+   it allocates the arrays it returns).
 4. Optionally override :meth:`NodeCondition.catheter_flux` (the Burgers flux of
    catheterised ends), :meth:`NodeCondition.advance` (lumped state such as a
    capacitor pressure), :meth:`NodeCondition.check_ends` (topology rules beyond
@@ -199,27 +201,31 @@ class NodeCondition:
         """
         return self._no_params
 
-    def kernel_call(self, g, static, lam, t):
+    def kernel_call(self, g, static, lam, t, out=None):
         """Run the compiled ``kernel`` on gathered traces; raise on failure.
 
         ``g`` has shape ``(6, nodes, ends)`` with rows ``A, u, w, v_A, v_u, p``;
-        ``static`` holds ``A0, beta, A_c, p_ext, orientation, catheter``.  The
-        kernel is called as ``kernel(g, A0, beta, A_c, p_ext, orientation,
-        catheter, params, rho, lam)`` and returns ``(F_A, F_u, H, bad, code)``
+        ``static`` holds ``A0, beta, A_c, p_ext, orientation, catheter``;
+        ``out`` (shape ``(3, nodes, ends)``, allocated if not given) receives
+        the fluxes, rows ``F_A, F_u, H``.  The kernel is called as
+        ``kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho,
+        lam, out)``, writes every entry of ``out`` and returns ``(bad, code)``
         with ``bad`` the first failing node (or -1) and ``code`` a key of
-        ``failures``.
+        ``failures``; it must not allocate (the scheme calls it every step).
+        Returns ``out``, which unpacks as ``F_A, F_u, H = ...``.
         """
-        F_A, F_u, H, bad, code = type(self).kernel(g, static["A0"], static["beta"], static["A_c"],
-                                             static["p_ext"], static["orientation"],
-                                             static["catheter"], self.kernel_params(t),
-                                             static["rho"], lam)
+        if out is None:
+            out = np.empty((3, *g.shape[1:]))
+        bad, code = type(self).kernel(g, static["A0"], static["beta"], static["A_c"],
+                                      static["p_ext"], static["orientation"], static["catheter"],
+                                      self.kernel_params(t), static["rho"], lam, out)
         if bad >= 0:
             tr = EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5], lam=lam, t=t,
                            **static)
             mask = np.zeros(len(self.names), dtype=bool)
             mask[bad] = True
             self.fail(mask, self.failures.get(code, f"failure code {code}"), tr)
-        return F_A, F_u, H
+        return out
 
     def fluxes(self, tr: EndTraces) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Interface fluxes ``(F_A, F_u, H)`` of every end; checked for finiteness.
@@ -231,7 +237,8 @@ class NodeCondition:
             g = np.stack([tr.A, tr.u, tr.w, tr.v_A, tr.v_u, tr.p]).astype(float)
             static = dict(A0=tr.A0, beta=tr.beta, A_c=tr.A_c, p_ext=tr.p_ext,
                           orientation=tr.orientation, catheter=tr.catheter, rho=tr.rho)
-            return self.kernel_call(g, static, tr.lam, tr.t)
+            F_A, F_u, H = self.kernel_call(g, static, tr.lam, tr.t)
+            return F_A, F_u, H
         F_A, F_u = self.solve(tr)
         H = self.catheter_flux(tr)
         bad = ~(np.isfinite(F_A) & np.isfinite(F_u) & np.isfinite(H))

@@ -43,14 +43,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernels import jit
+from ..kernels import catheter_passthrough, jit
 from ..model import area_from_pressure, pressure
 from ..params import Param
 from ..signals import Constant
 from .base import EndTraces, NodeCondition, register
 
 __all__ = ["Inflow", "PressureInlet", "Reflection", "Windkessel", "Resistance",
-           "riemann_integral", "bernoulli_velocity"]
+           "riemann_integral", "bernoulli_velocity", "capacitor_advance"]
 
 _area = jit(area_from_pressure)
 _pressure = jit(pressure)
@@ -116,51 +116,53 @@ def _velocity_closure(s, A, u, vu, Ag, vA, P, rho, lam, mass):
 # --------------------------------------------------------------------------- kernels
 
 @jit
-def inflow_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
+def inflow_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
     """Prescribed inflow; ``params[:, 0] = Q_in`` (into the network), ``[:, 1]`` = closure (a)."""
     n = g.shape[1]
-    F_A = np.empty((n, 1))
-    F_u = np.empty((n, 1))
-    H = 0.5 * g[2] * g[2]
+    F_A = out[0]
+    F_u = out[1]
+    H = out[2]
+    catheter_passthrough(g, H)
     for j in range(n):
         s = orientation[j, 0]
         A = g[0, j, 0]
         vA = s * params[j, 0]
         Ag = A + s * (vA - g[3, j, 0]) / lam
         if not Ag > 0.0:
-            return F_A, F_u, H, j, 1
+            return j, 1
         P = _pressure(Ag, A0[j, 0], beta[j, 0], A_c[j, 0], p_ext[j, 0])
         vu, ok = _velocity_closure(s, A, g[1, j, 0], g[4, j, 0], Ag, vA, P, rho, lam,
                                    params[j, 1] != 0.0)
         if not ok:
-            return F_A, F_u, H, j, 2
+            return j, 2
         F_A[j, 0] = vA
         F_u[j, 0] = vu
-    return F_A, F_u, H, -1, 0
+    return -1, 0
 
 
 @jit
-def pressure_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
+def pressure_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
     """Prescribed pressure; ``params[:, 0] = p_in``, ``params[:, 1]`` = closure (a)."""
     n = g.shape[1]
-    F_A = np.empty((n, 1))
-    F_u = np.empty((n, 1))
-    H = 0.5 * g[2] * g[2]
+    F_A = out[0]
+    F_u = out[1]
+    H = out[2]
+    catheter_passthrough(g, H)
     for j in range(n):
         s = orientation[j, 0]
         A = g[0, j, 0]
         P = params[j, 0]
         Ag = _area(P, A0[j, 0], beta[j, 0], A_c[j, 0], p_ext[j, 0])
         if not (Ag > 0.0 and np.sqrt(A0[j, 0]) + (P - p_ext[j, 0]) / beta[j, 0] > 0.0):
-            return F_A, F_u, H, j, 1
+            return j, 1
         vA = g[3, j, 0] + s * lam * (Ag - A)
         vu, ok = _velocity_closure(s, A, g[1, j, 0], g[4, j, 0], Ag, vA, P, rho, lam,
                                    params[j, 1] != 0.0)
         if not ok:
-            return F_A, F_u, H, j, 2
+            return j, 2
         F_A[j, 0] = vA
         F_u[j, 0] = vu
-    return F_A, F_u, H, -1, 0
+    return -1, 0
 
 
 @jit
@@ -173,12 +175,13 @@ def _reflection_G(x, R, lam, su0, C, A_ref, beta, A_c, rho):
 
 
 @jit
-def reflection_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
+def reflection_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
     """Reflection coefficient; ``params[:, 0] = R_T``, ``[:, 1] = A(0)``, ``[:, 2] = u(0)``."""
     n = g.shape[1]
-    F_A = np.empty((n, 1))
-    F_u = np.empty((n, 1))
-    H = 0.5 * g[2] * g[2]
+    F_A = out[0]
+    F_u = out[1]
+    H = out[2]
+    catheter_passthrough(g, H)
     for j in range(n):
         s = orientation[j, 0]
         A = g[0, j, 0]
@@ -193,11 +196,11 @@ def reflection_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rh
             x = A_ref  # W1 - W1(0) = W2 - W2(0): the area (pressure) is held at its t = 0 value
         elif R == 1.0:
             if not lam - su0 > 0.0:
-                return F_A, F_u, H, j, 2
+                return j, 2
             x = C / (2.0 * (lam - su0))  # closed end: u^c = u(0)
         else:
             if not C > 0.0:
-                return F_A, F_u, H, j, 2
+                return j, 2
             # bracket: G(0) = -C < 0, G -> +inf; unique root where phi > 0
             lo = 0.0
             hi = max(A, A_ref)
@@ -209,7 +212,7 @@ def reflection_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rh
                 Gh, dGh = _reflection_G(hi, R, lam, su0, C, A_ref, b, ac, rho)
                 it += 1
                 if it > 200:
-                    return F_A, F_u, H, j, 1
+                    return j, 1
             x = min(max(A, lo), hi)
             if x == lo:
                 x = 0.5 * (lo + hi)
@@ -233,25 +236,26 @@ def reflection_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rh
                     xn = 0.5 * (lo + hi)
                 x = xn
             if not done:
-                return F_A, F_u, H, j, 1
+                return j, 1
         if not x > 0.0:
-            return F_A, F_u, H, j, 2
+            return j, 2
         vA = Q + s * lam * (x - A)
         F_A[j, 0] = vA
         F_u[j, 0] = g[4, j, 0] + s * lam * (vA / x - g[1, j, 0])  # closure (a)
-    return F_A, F_u, H, -1, 0
+    return -1, 0
 
 
 @jit
-def windkessel_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
+def windkessel_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
     """``p(A^c) = P + R Q_out``.
 
     ``params[:, 0] = R`` (R1), ``[:, 1] = P`` (P_c or p_out), ``[:, 2]`` = closure (a).
     """
     n = g.shape[1]
-    F_A = np.empty((n, 1))
-    F_u = np.empty((n, 1))
-    H = 0.5 * g[2] * g[2]
+    F_A = out[0]
+    F_u = out[1]
+    H = out[2]
+    catheter_passthrough(g, H)
     for j in range(n):
         s = orientation[j, 0]
         A = g[0, j, 0]
@@ -261,20 +265,33 @@ def windkessel_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rh
         Rout = lam * A - s * g[3, j, 0]  # -s R^A: Q_out = Rout - lam A^c
         K = b * np.sqrt(A0[j, 0]) - p_ext[j, 0] + params[j, 1] + R1 * (Rout + lam * ac)
         if not K > 0.0:
-            return F_A, F_u, H, j, 1
+            return j, 1
         r = 2.0 * K / (b + np.sqrt(b * b + 4.0 * lam * R1 * K))
         Ag = r * r - ac
         if not Ag > 0.0:
-            return F_A, F_u, H, j, 1
+            return j, 1
         vA = g[3, j, 0] + s * lam * (Ag - A)
         P = _pressure(Ag, A0[j, 0], b, ac, p_ext[j, 0])
         vu, ok = _velocity_closure(s, A, g[1, j, 0], g[4, j, 0], Ag, vA, P, rho, lam,
                                    params[j, 2] != 0.0)
         if not ok:
-            return F_A, F_u, H, j, 2
+            return j, 2
         F_A[j, 0] = vA
         F_u[j, 0] = vu
-    return F_A, F_u, H, -1, 0
+    return -1, 0
+
+
+@jit
+def capacitor_advance(P, p_out, R2, tau, orientation, F_A, dt):
+    """Windkessel capacitors ``P`` over ``dt``, in place, with the outflow ``Q = -s F_A`` frozen.
+
+    ``P <- P_inf + (P - P_inf) exp(-dt / tau)``, ``P_inf = p_out + R2 Q``, ``tau = R2 C``
+    (:meth:`Windkessel.advance`).
+    """
+    for j in range(P.size):
+        Q = -orientation[j, 0] * F_A[j, 0]
+        P_inf = p_out[j] + R2[j] * Q
+        P[j] = P_inf + (P[j] - P_inf) * np.exp(-dt / tau[j])
 
 
 # --------------------------------------------------------------------------- classes
@@ -322,11 +339,11 @@ class _Boundary(NodeCondition):
     def _initialise(self, tr: EndTraces) -> None:
         """Hook of :meth:`initialise` (default: nothing)."""
 
-    def kernel_call(self, g, static, lam, t):
+    def kernel_call(self, g, static, lam, t, out=None):
         if not self._initialised:
             self.initialise(EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5],
                                       lam=lam, t=t, **static))
-        return super().kernel_call(g, static, lam, t)
+        return super().kernel_call(g, static, lam, t, out)
 
 
 @register
@@ -530,10 +547,8 @@ class Windkessel(_Boundary):
 
     def advance(self, tr, F_A, dt):
         """Exact capacitor update over ``dt`` with the step's outflow ``Q = -s F_A`` frozen."""
-        Q = -tr.orientation[:, 0] * F_A[:, 0]
-        P_inf = self._p_out + self._R2 * Q
-        P = self.state["pressure"]
-        P[:] = P_inf + (P - P_inf) * np.exp(-dt / self._tau)
+        capacitor_advance(self.state["pressure"], self._p_out, self._R2, self._tau,
+                          tr.orientation, F_A, dt)
 
 
 @register

@@ -86,12 +86,13 @@ def tip_coupling(A_m, u_m, vA_m, vu_m, w_m, A_p, u_p, vA_p, vu_p, A_c, lam):
 
 
 @jit
-def tip_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
+def tip_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
     """Batched tip fluxes; end 0 catheterised, end 1 free; mirrors ends into the paper's frame."""
     n = g.shape[1]
-    F_A = np.empty((n, 2))
-    F_u = np.empty((n, 2))
-    H = np.zeros((n, 2))
+    F_A = out[0]
+    F_u = out[1]
+    H = out[2]
+    H[:] = 0.0
     for j in range(n):
         sm = -orientation[j, 0]  # +1 if the catheterised vessel ends at the tip
         sp = orientation[j, 1]   # +1 if the free vessel starts at the tip
@@ -100,16 +101,16 @@ def tip_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam)
             g[0, j, 0], sm * g[1, j, 0], sm * g[3, j, 0], g[4, j, 0], w_m,
             g[0, j, 1], sp * g[1, j, 1], sp * g[3, j, 1], g[4, j, 1], A_c[j, 0], lam)
         if not disc >= 0.0:
-            return F_A, F_u, H, j, 1
+            return j, 1
         if not (A_R > 0.0 and A_L > 0.0):
-            return F_A, F_u, H, j, 2
+            return j, 2
         F_A[j, 0] = sm * vA_R
         F_u[j, 0] = vu_R
         F_A[j, 1] = sp * vA_L
         F_u[j, 1] = vu_L
         # central Burgers flux between the trace w^- and the ghost w_R = -|w^-|
         H[j, 0] = 0.25 * (w_m * w_m + w_R * w_R) - 0.5 * lam * (w_R - w_m)
-    return F_A, F_u, H, -1, 0
+    return -1, 0
 
 
 @register

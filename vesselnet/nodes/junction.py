@@ -49,7 +49,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernels import jit
+from ..kernels import catheter_passthrough, jit
 from ..model import area_from_pressure
 from ..params import Param
 from .base import NodeCondition, register
@@ -138,21 +138,22 @@ def total_pressure_node(g, orientation, j, m, lam, F_A, F_u):
 
 
 @jit
-def static_junction_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
+def static_junction_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
     """Solvers S and T for each node of the batch.
 
     ``params[:, 0]`` is 1 for closure (a), 0 for (b); ``params[:, 1]`` is 1 for
     ``pressure: total`` (solver T), 0 for static (solver S).
     """
     n, m = g.shape[1], g.shape[2]
-    F_A = np.empty((n, m))
-    F_u = np.empty((n, m))
-    H = 0.5 * g[2] * g[2]  # the catheter velocity passes through
+    F_A = out[0]
+    F_u = out[1]
+    H = out[2]
+    catheter_passthrough(g, H)  # the catheter velocity passes through
     for j in range(n):
         if params[j, 1] != 0.0:
             code = total_pressure_node(g, orientation, j, m, lam, F_A, F_u)
             if code != 0:
-                return F_A, F_u, H, j, code
+                return j, code
             continue
         # mass: sum_k (a_k + b_k P)^2 = M + sum_k A_c,k, a quadratic in P
         M = 0.0
@@ -170,7 +171,7 @@ def static_junction_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, param
         C -= M
         disc = B * B - 4.0 * Qd * C
         if not disc >= 0.0:
-            return F_A, F_u, H, j, 1
+            return j, 1
         root = np.sqrt(disc)
         # the larger root, without cancellation
         P = 2.0 * C / (-B - root) if B > 0.0 else (root - B) / (2.0 * Qd)
@@ -180,18 +181,18 @@ def static_junction_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, param
             u = g[1, j, k]
             Ag = area(P, A0[j, k], beta[j, k], A_c[j, k], p_ext[j, k])
             if not Ag > 0.0:
-                return F_A, F_u, H, j, 2
+                return j, 2
             vA = g[3, j, k] + s * lam * (Ag - A)
             F_A[j, k] = vA
             if params[j, 0] == 0.0:  # (b) Bernoulli-consistent ghost
                 D = lam * lam - 2.0 * lam * s * u + 2.0 * g[4, j, k] - 2.0 * P / rho
                 if not D >= 0.0:
-                    return F_A, F_u, H, j, 3
+                    return j, 3
                 ug = s * (lam - np.sqrt(D))
                 F_u[j, k] = 0.5 * ug * ug + P / rho
             else:  # (a) mass-consistent ghost v_A = A u
                 F_u[j, k] = g[4, j, k] + s * lam * (vA / Ag - u)
-    return F_A, F_u, H, -1, 0
+    return -1, 0
 
 
 @register

@@ -9,9 +9,14 @@ from .base import NodeCondition, register
 
 
 @jit
-def neumann_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam):
+def neumann_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
     """Ghost = trace (``sigma = 0``): fluxes ``(v_A, v_u, w^2/2)`` of the trace."""
-    return g[3].copy(), g[4].copy(), 0.5 * g[2] * g[2], -1, 0
+    for j in range(g.shape[1]):
+        for k in range(g.shape[2]):
+            out[0, j, k] = g[3, j, k]
+            out[1, j, k] = g[4, j, k]
+            out[2, j, k] = 0.5 * g[2, j, k] * g[2, j, k]
+    return -1, 0
 
 
 @register

@@ -1,0 +1,268 @@
+"""Benchmark of issue 5: the paper's experiments, ADAN56 (order 1 and 2) and the Circle of Willis.
+
+For every case it prints the cells, time steps, wall time of a warm ``vesselnet.simulate``
+call (best of ``--repeat``), cell updates per second, the ratio to the yardstick
+(``bench/yardstick.py``: a tight single-vessel loop of the same first-order scheme, on the
+same number of cells, timed alternately with the case in this run), the peak memory of the
+run (tracemalloc) and what the hot loop allocates (tracemalloc over ``scheme.step``: the
+transient peak and the net growth after a few thousand steps).  First calls (loading the
+cached kernels, or compiling them on a fresh installation; ``--cold`` compiles from scratch
+in a subprocess) are timed separately.  Before timing it checks that the yardstick computes
+vesselnet's numbers bit for bit on one vessel.
+
+Usage::
+
+    python bench/run.py [--repeat 3] [--cold] [--quick]
+
+Everything runs on one core (vesselnet's kernels are serial; nothing here is threaded).
+The machine is shared if other jobs run: the table also prints the load average.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+
+import numba  # noqa: E402
+
+import vesselnet  # noqa: E402
+import yardstick  # noqa: E402
+from vesselnet.layout import Layout  # noqa: E402
+from vesselnet.simulation import make_scheme  # noqa: E402
+
+PAPER = ["insertion-rc010", "insertion-rc025", "suction-w5000", "suction-w10000"]
+ADAN56 = ROOT / "networks" / "boileau2015" / "adan56.yaml"
+WILLIS = ROOT / "networks" / "alastruey2007" / "circle_of_willis.yaml"
+
+#: targets of issue 5
+TARGET_ORDER1, TARGET_ORDER2, TARGET_PAPER_S = 0.5, 0.25, 0.5
+#: the hot loop may hold this many bytes transiently (Python scalars and tuples of the
+#: calls, signal evaluation); anything of the size of a cell array would be far above
+HOT_LOOP_TRANSIENT_LIMIT = 16384
+
+
+def machine() -> str:
+    model = platform.processor() or platform.machine()
+    try:
+        for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
+            if line.startswith("Model name:"):
+                model = line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    return (f"{model}, {os.cpu_count()} CPUs (one used); Python {platform.python_version()}, "
+            f"numpy {np.__version__}, numba {numba.__version__}; load average {load:.2f}")
+
+
+class Case:
+    """One benchmark case: a network, the solver order and the simulated time."""
+
+    def __init__(self, name, network, order=None, t_end=None, group=None):
+        self.name, self.group = name, group
+        self.network = network
+        if order is not None and order != network.solver.get("order", 1):
+            network.solver.update({"order": order, "cfl": 0.9 if order == 1 else 0.5})
+        self.order = int(network.solver.get("order", 1))
+        self.t_end = t_end
+        self.cells = Layout(network).size
+
+    def run(self):
+        return vesselnet.simulate(self.network, t_end=self.t_end,
+                                  save_at=None if self.t_end is None else [])
+
+
+def cases(quick: bool) -> list[Case]:
+    scale = 0.25 if quick else 1.0
+    out = [Case(k, vesselnet.load_network(ROOT / "networks" / "paper" / f"{k}.yaml"),
+                group="paper") for k in PAPER]
+    out.append(Case("ADAN56", vesselnet.load_network(ADAN56), order=1, t_end=0.1 * scale))
+    out.append(Case("ADAN56", vesselnet.load_network(ADAN56), order=2, t_end=0.05 * scale))
+    out.append(Case("circle-of-willis", vesselnet.load_network(WILLIS), order=1,
+                    t_end=0.1 * scale))
+    return out
+
+
+def _first_runs(order: int) -> None:
+    """Tiny runs that call every kernel the cases use (ADAN56 and a catheter tip) at ``order``."""
+    for path in (ADAN56, ROOT / "networks" / "paper" / "suction-w5000.yaml"):
+        net = vesselnet.load_network(path)
+        net.solver.update({"order": order, "cfl": 0.9 if order == 1 else 0.5})
+        vesselnet.simulate(net, t_end=1e-5, save_at=[])
+
+
+def first_calls() -> dict[int, float]:
+    """Seconds of the first runs of this process at order 1 and 2 (load or compile kernels)."""
+    out = {}
+    for order in (1, 2):
+        t0 = time.perf_counter()
+        _first_runs(order)
+        out[order] = time.perf_counter() - t0
+    return out
+
+
+def cold_compile() -> float:
+    """Seconds to compile every kernel from scratch (empty numba cache, in a subprocess)."""
+    code = ("import sys, time; t0 = time.perf_counter(); sys.path.insert(0, %r); import run; "
+            "run._first_runs(1); run._first_runs(2); print(time.perf_counter() - t0)" % str(HERE))
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, NUMBA_CACHE_DIR=tmp)
+        res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             env=env, cwd=str(ROOT), check=True)
+        return float(res.stdout.strip().splitlines()[-1])
+
+
+def check_yardstick(cells=400, steps=200) -> list[str]:
+    """The yardstick's results equal vesselnet's bit for bit on its vessel; which kinds ran."""
+    net = vesselnet.load_network(yardstick.network(cells, 1.0))
+    lay = Layout(net)
+    scheme = make_scheme(lay, net.solver)
+    U = lay.initial_state()
+    U[0], U[1] = yardstick.initial_state(cells)
+    U[2] = 0.0
+    scheme.initialise(U)
+    t = 0.0
+    for _ in range(steps):
+        dt, _ = scheme.step(U, t, np.inf)
+        t += dt
+    kinds = []
+    for kind in ("c", "numba"):
+        out = yardstick.run(cells, steps, kind)
+        if out is None:
+            continue
+        A, u, ty, _ = out
+        assert np.array_equal(A, U[0]) and np.array_equal(u, U[1]) and ty == t, \
+            f"the {kind} yardstick does not compute vesselnet's first-order scheme"
+        kinds.append(kind)
+    return kinds
+
+
+def hot_loop_allocation(case: Case, steps=(200, 2000)):
+    """``(transient peak, net growth)`` in bytes of ``scheme.step`` loops (tracemalloc).
+
+    Measured after 20 warm-up steps, for two loop lengths: the larger value of each over
+    both.  A per-step allocation that is kept would grow with the loop length.
+    """
+    lay = Layout(case.network)
+    scheme = make_scheme(lay, case.network.solver)
+    U = lay.initial_state()
+    scheme.initialise(U)
+    t = 0.0
+    for _ in range(20):
+        dt, _ = scheme.step(U, t, np.inf)
+        t += dt
+    peak = net = 0
+    tracemalloc.start()
+    try:
+        for n in steps:
+            tracemalloc.reset_peak()
+            base, _ = tracemalloc.get_traced_memory()
+            for _ in range(n):
+                dt, _ = scheme.step(U, t, np.inf)
+                t += dt
+            cur, pk = tracemalloc.get_traced_memory()
+            peak, net = max(peak, pk - base), max(net, cur - base)
+    finally:
+        tracemalloc.stop()
+    return peak, net
+
+
+def run_peak_memory(case: Case) -> int:
+    """Peak traced memory of one whole simulate call [bytes] (network loaded before)."""
+    tracemalloc.start()
+    try:
+        case.run()
+        return tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+
+
+def timed(case: Case, repeat: int):
+    """Best wall time of ``repeat`` simulate calls, alternating with the yardstick."""
+    res = case.run()  # warm: kernels specialised for this network, caches filled
+    best = float("inf")
+    ybest = None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        res = case.run()
+        best = min(best, time.perf_counter() - t0)
+        y = yardstick.yardstick(case.cells, seconds=max(0.05, min(best, 0.3)))
+        if ybest is None or y[0] > ybest[0]:
+            ybest = y
+    return best, res, ybest
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3, help="timed runs per case (best counts)")
+    ap.add_argument("--cold", action="store_true",
+                    help="also compile every kernel from scratch in a subprocess")
+    ap.add_argument("--quick", action="store_true", help="shorter runs (a quarter)")
+    args = ap.parse_args(argv)
+
+    print(f"machine: {machine()}")
+    first = first_calls()
+    print(f"first calls in this process (load the cached kernels, or compile them): order 1 "
+          f"{first[1]:.2f} s, order 2 {first[2]:.2f} s")
+    if args.cold:
+        print(f"compile from scratch (empty numba cache, subprocess, with imports): "
+              f"{cold_compile():.1f} s")
+    kinds = check_yardstick()
+    print(f"yardstick ({' and '.join(kinds)}) = vesselnet's first-order scheme bit for bit on "
+          f"one vessel: yes")
+    print()
+
+    head = (f"{'case':18s} {'order':>5s} {'cells':>6s} {'steps':>6s} {'wall s':>8s} "
+            f"{'cell upd/s':>10s} {'yardstick':>10s} {'ratio':>6s} {'peak MB':>8s} "
+            f"{'hot-loop B':>10s} {'grows B':>7s}")
+    print(head)
+    rows = []
+    for case in cases(args.quick):
+        wall, res, (yrate, ykind, _, _) = timed(case, args.repeat)
+        steps = res.stats["steps"]
+        rate = steps * case.cells / wall
+        peak_mb = run_peak_memory(case) / 2**20
+        hot, grows = hot_loop_allocation(case)
+        rows.append((case, steps, wall, rate, yrate, hot, grows))
+        print(f"{case.name:18s} {case.order:5d} {case.cells:6d} {steps:6d} {wall:8.4f} "
+              f"{rate:10.3g} {yrate:10.3g} {rate / yrate:6.2f} {peak_mb:8.1f} {hot:10d} "
+              f"{grows:7d}", flush=True)
+    paper = [r for r in rows if r[0].group == "paper"]
+    steps = sum(r[1] for r in paper)
+    wall = sum(r[2] for r in paper)
+    upd = sum(r[1] * r[0].cells for r in paper)
+    yrate = min(r[4] for r in paper)
+    print(f"{'paper, together':18s} {'':5s} {'':6s} {steps:6d} {wall:8.4f} {upd / wall:10.3g} "
+          f"{yrate:10.3g} {upd / wall / yrate:6.2f}")
+
+    print()
+    adan1 = next(r for r in rows if r[0].name == "ADAN56" and r[0].order == 1)
+    adan2 = next(r for r in rows if r[0].name == "ADAN56" and r[0].order == 2)
+    verdict = [
+        (f"ADAN56 order 1 >= {TARGET_ORDER1} x yardstick", adan1[3] / adan1[4] >= TARGET_ORDER1),
+        (f"ADAN56 order 2 >= {TARGET_ORDER2} x yardstick", adan2[3] / adan2[4] >= TARGET_ORDER2),
+        (f"paper experiments together < {TARGET_PAPER_S} s", wall < TARGET_PAPER_S),
+    ]
+    for r in rows:
+        ok = r[5] <= HOT_LOOP_TRANSIENT_LIMIT and r[6] <= 64
+        verdict.append((f"{r[0].name} order {r[0].order}: no per-step allocation in the hot "
+                        f"loop (transient <= {HOT_LOOP_TRANSIENT_LIMIT} B, no growth)", ok))
+    for what, ok in verdict:
+        print(f"{'met    ' if ok else 'NOT MET'}  {what}")
+    print(f"\nload average at the end: {os.getloadavg()[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,123 @@
+"""Cases and generator of ``speed_reference.npz`` (see ``README.md`` in this folder).
+
+The regression test ``tests/test_speed_regression.py`` runs the same cases with the installed
+vesselnet and compares with the stored arrays.  Regenerate only on purpose (a change of the
+results that is not round-off), with the implementation the reference should describe first on
+``sys.path``::
+
+    python tests/data/speed_reference.py            # writes tests/data/speed_reference.npz
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+OUT = HERE / "speed_reference.npz"
+
+
+def _wall():
+    return {"young_modulus": 3.0e6, "thickness": 0.05}
+
+
+def _vessel(name, frm, to, cells=20, radius=0.5, **extra):
+    v = {"name": name, "from": frm, "to": to, "length": 5.0, "radius": radius, "wall": _wall(),
+         "cells": cells}
+    v.update(extra)
+    return v
+
+
+def suction_w5000():
+    """The paper's suction-w5000 (catheter tip, Neumann ends) at 40 cells per vessel."""
+    import yaml
+
+    data = yaml.safe_load((ROOT / "networks" / "paper" / "suction-w5000.yaml").read_text())
+    for v in data["vessels"]:
+        v["cells"] = 40
+    return data
+
+
+def small_network(order):
+    """Every built-in node type but the tip and Neumann, taper, friction, a probe; CGS.
+
+    At order 2 the Windkessel is replaced by a resistance (no lumped state).
+
+    inlet (inflow, sine) -a-> j1 (static, Bernoulli) -b-> j2 (total) -d-> j3 (static, mass)
+    -d2-> resistance; j1 -c-> Windkessel; j1 -h-> pressure outlet; j2 -e-> reflection.
+    """
+    data = {
+        "name": "speed-regression small network",
+        "units": "cgs",
+        "blood": {"density": 1.06, "viscosity": 0.04},
+        "initial": {"pressure": 1.0e4, "velocity": 0.0},
+        "vessels": [
+            _vessel("a", "inlet", "j1", cells=24, radius={"proximal": 0.55, "distal": 0.45},
+                    friction={"profile": 2.0}),
+            _vessel("b", "j1", "j2", radius=0.35),
+            _vessel("c", "j1", "wk", radius=0.3, friction={"profile": 9.0}),
+            _vessel("h", "j1", "pout", radius=0.2),
+            _vessel("d", "j2", "j3", radius=0.25, cells=16),
+            _vessel("d2", "j3", "res", radius={"proximal": 0.25, "distal": 0.2}),
+            _vessel("e", "j2", "refl", radius=0.25),
+        ],
+        "nodes": {
+            "inlet": {"type": "inflow",
+                      "flow": {"sine": {"amplitude": 60.0, "frequency": 5.0, "offset": 20.0}}},
+            "j1": {"type": "junction", "pressure": "static"},
+            "j2": {"type": "junction", "pressure": "total"},
+            "j3": {"type": "junction", "pressure": "static", "closure": "mass"},
+            "wk": {"type": "windkessel", "R1": 2000.0, "C": 2.0e-5, "R2": 2.0e4},
+            "pout": {"type": "pressure", "pressure": 1.0e4},
+            "res": {"type": "resistance", "R": 3.0e4, "p_out": 2000.0, "closure": "mass"},
+            "refl": {"type": "reflection", "coefficient": 0.3},
+        },
+        "solver": {"order": order, "cfl": 0.9 if order == 1 else 0.5},
+        "run": {"t_end": 0.06, "save_at": [0.01, 0.02, 0.03, 0.04, 0.05],
+                "probes": [{"vessel": "b", "position": 2.5}]},
+    }
+    if order == 2:
+        # no lumped state at order 2: how the Heun stages advance it is a modelling choice
+        # (being revised), not an optimisation, and must not make this test fail
+        data["nodes"]["wk"] = {"type": "resistance", "R": 2.2e4}
+    return data
+
+
+def cases():
+    """``name -> network mapping`` of the regression cases (first order, see README.md)."""
+    return {"suction-w5000-40": suction_w5000(),
+            "small-order1": small_network(1)}
+
+
+def run(data):
+    """``{array name: array}`` of one run of ``data`` (snapshots, node state, probes, steps)."""
+    import vesselnet
+
+    res = vesselnet.simulate(vesselnet.load_network(data))
+    out = {"times": res.times, "states": res.states,
+           "steps": np.array(res.stats["steps"])}
+    for k, v in res.node_state.items():
+        out[f"node:{k}"] = v
+    for (vessel, pos), (t, vals) in res.probes.items():
+        out[f"probe:{vessel}@{pos}:t"] = t
+        for q, a in vals.items():
+            out[f"probe:{vessel}@{pos}:{q}"] = a
+    return out
+
+
+def main():
+    import vesselnet
+
+    arrays = {}
+    for name, data in cases().items():
+        for k, v in run(data).items():
+            arrays[f"{name}/{k}"] = v
+    np.savez_compressed(OUT, **arrays)
+    print(f"wrote {OUT} ({len(arrays)} arrays) with vesselnet from {Path(vesselnet.__file__).parent}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
