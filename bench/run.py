@@ -1,7 +1,9 @@
 """Benchmark of issue 5: the paper's experiments, ADAN56 (order 1 and 2) and the Circle of Willis.
 
 For every case it prints the cells, time steps, wall time of a warm ``vesselnet.simulate``
-call (best of ``--repeat``), cell updates per second, the ratio to the yardstick
+call (best of ``--repeat``) and of its time-stepping loop (``stats["wall_time"]``: the
+steps with their saving and probes, without building the layout and the result), cell
+updates per second of the loop, the ratio of that to the yardstick
 (``bench/yardstick.py``: a tight single-vessel loop of the same first-order scheme, on the
 same number of cells, timed alternately with the case in this run), the peak memory of the
 run (tracemalloc) and what the hot loop allocates (tracemalloc over ``scheme.step``: the
@@ -51,7 +53,7 @@ WILLIS = ROOT / "networks" / "alastruey2007" / "circle_of_willis.yaml"
 TARGET_ORDER1, TARGET_ORDER2, TARGET_PAPER_S = 0.5, 0.25, 0.5
 #: the hot loop may hold this many bytes transiently (Python scalars and tuples of the
 #: calls, signal evaluation); anything of the size of a cell array would be far above
-HOT_LOOP_TRANSIENT_LIMIT = 16384
+HOT_LOOP_TRANSIENT_LIMIT = 4096
 
 
 def machine() -> str:
@@ -190,18 +192,19 @@ def run_peak_memory(case: Case) -> int:
 
 
 def timed(case: Case, repeat: int):
-    """Best wall time of ``repeat`` simulate calls, alternating with the yardstick."""
+    """Best wall and loop times of ``repeat`` simulate calls, alternating with the yardstick."""
     res = case.run()  # warm: kernels specialised for this network, caches filled
-    best = float("inf")
+    best = loop = float("inf")
     ybest = None
     for _ in range(repeat):
         t0 = time.perf_counter()
         res = case.run()
         best = min(best, time.perf_counter() - t0)
+        loop = min(loop, res.stats["wall_time"])
         y = yardstick.yardstick(case.cells, seconds=max(0.05, min(best, 0.3)))
         if ybest is None or y[0] > ybest[0]:
             ybest = y
-    return best, res, ybest
+    return best, loop, res, ybest
 
 
 def main(argv=None):
@@ -225,27 +228,28 @@ def main(argv=None):
     print()
 
     head = (f"{'case':18s} {'order':>5s} {'cells':>6s} {'steps':>6s} {'wall s':>8s} "
-            f"{'cell upd/s':>10s} {'yardstick':>10s} {'ratio':>6s} {'peak MB':>8s} "
-            f"{'hot-loop B':>10s} {'grows B':>7s}")
+            f"{'loop s':>8s} {'cell upd/s':>10s} {'yardstick':>10s} {'ratio':>6s} "
+            f"{'peak MB':>8s} {'hot-loop B':>10s} {'grows B':>7s}")
     print(head)
     rows = []
     for case in cases(args.quick):
-        wall, res, (yrate, ykind, _, _) = timed(case, args.repeat)
+        wall, loop, res, (yrate, ykind, _, _) = timed(case, args.repeat)
         steps = res.stats["steps"]
-        rate = steps * case.cells / wall
+        rate = steps * case.cells / loop
         peak_mb = run_peak_memory(case) / 2**20
         hot, grows = hot_loop_allocation(case)
-        rows.append((case, steps, wall, rate, yrate, hot, grows))
+        rows.append((case, steps, wall, rate, yrate, hot, grows, loop))
         print(f"{case.name:18s} {case.order:5d} {case.cells:6d} {steps:6d} {wall:8.4f} "
-              f"{rate:10.3g} {yrate:10.3g} {rate / yrate:6.2f} {peak_mb:8.1f} {hot:10d} "
-              f"{grows:7d}", flush=True)
+              f"{loop:8.4f} {rate:10.3g} {yrate:10.3g} {rate / yrate:6.2f} {peak_mb:8.1f} "
+              f"{hot:10d} {grows:7d}", flush=True)
     paper = [r for r in rows if r[0].group == "paper"]
     steps = sum(r[1] for r in paper)
     wall = sum(r[2] for r in paper)
+    loop = sum(r[7] for r in paper)
     upd = sum(r[1] * r[0].cells for r in paper)
     yrate = min(r[4] for r in paper)
-    print(f"{'paper, together':18s} {'':5s} {'':6s} {steps:6d} {wall:8.4f} {upd / wall:10.3g} "
-          f"{yrate:10.3g} {upd / wall / yrate:6.2f}")
+    print(f"{'paper, together':18s} {'':5s} {'':6s} {steps:6d} {wall:8.4f} {loop:8.4f} "
+          f"{upd / loop:10.3g} {yrate:10.3g} {upd / loop / yrate:6.2f}")
 
     print()
     adan1 = next(r for r in rows if r[0].name == "ADAN56" and r[0].order == 1)

@@ -7,11 +7,12 @@ one vessel ("interior").  N = 200 cells per 5 cm, T = 0.006 (no wave reaches an 
 
 * No new oscillations: the total variation of ``A`` and of ``u`` (over the whole network, at
   every step) never exceeds that of the exact solution by more than 2 %.  Measured: at most
-  0.7 % (minmod and MC).  Before the fixes (slopes of ``p`` and ``u`` limited componentwise,
+  1.1 % (minmod, MC and mc-smooth).  Before the fixes (slopes of ``p`` and ``u`` limited componentwise,
   unlimited one-sided slopes next to the node) it grew by up to 29 % at the node and 10 % in
   the interior.
 * Clearly smaller L1 error than first order at equal cell count: below 0.8 (minmod) and 0.6
-  (MC) of the first-order error.  Measured ratios 0.48-0.75 (minmod), 0.28-0.41 (MC).
+  (MC, mc-smooth) of the first-order error.  Measured ratios 0.48-0.75 (minmod), 0.28-0.42
+  (MC and mc-smooth).
 * The error decreases under refinement (N = 100, 200, 400).
 """
 
@@ -31,10 +32,10 @@ from vesselnet.simulation import make_scheme
 
 CONFIGS = dict(NODES, interior=(None, None))
 TV_SLACK = 0.02
-RATIO = {"minmod": 0.8, "mc": 0.6}
+RATIO = {"minmod": 0.8, "mc": 0.6, "mc-smooth": 0.6}
 
 
-def solve(problem, config, N, order, limiter="minmod"):
+def solve(problem, config, N, order, limiter="minmod", cfl=None):
     """``(L1 errors (A, u) relative to the exact solution, max TV / exact TV of (A, u))``."""
     left, right, _ = PROBLEMS[problem]
     spec, rc = CONFIGS[config]
@@ -43,7 +44,7 @@ def solve(problem, config, N, order, limiter="minmod"):
                       {"a": "neumann", "b": "neumann"})
     else:
         doc = riemann_network(left, right, N, spec, rc)
-    doc["solver"] = {"order": order, "cfl": 0.9 if order == 1 else 0.5}
+    doc["solver"] = {"order": order, "cfl": cfl or (0.9 if order == 1 else 0.5)}
     if order == 2:
         doc["solver"]["limiter"] = limiter
     net = vesselnet.load_network(doc)
@@ -76,7 +77,7 @@ def solve(problem, config, N, order, limiter="minmod"):
 @pytest.mark.parametrize("problem", PROBLEMS)
 def test_no_new_oscillations_and_smaller_error(problem, config, record_property):
     e1, _ = solve(problem, config, 200, 1)
-    for limiter in ("minmod", "mc"):
+    for limiter in RATIO:
         e2, tv = solve(problem, config, 200, 2, limiter)
         record_property(f"{limiter}_tv", tv.tolist())
         record_property(f"{limiter}_error_ratio", (e2 / e1).tolist())
@@ -87,7 +88,7 @@ def test_no_new_oscillations_and_smaller_error(problem, config, record_property)
 @pytest.mark.parametrize("config", ["static-bernoulli", "interior"])
 @pytest.mark.parametrize("problem", PROBLEMS)
 def test_error_decreases_under_refinement(problem, config):
-    errors = np.array([solve(problem, config, N, 2, "mc")[0] for N in (100, 200, 400)])
+    errors = np.array([solve(problem, config, N, 2, "mc-smooth")[0] for N in (100, 200, 400)])
     assert np.all(np.diff(errors, axis=0) < 0), errors
     # a shock is resolved in a few cells at any order: L1 order about 1 (0.5 .. 1.3)
     order = np.log2(errors[1] / errors[2])

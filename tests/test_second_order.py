@@ -1,21 +1,35 @@
 """Observed order of the second-order scheme (MUSCL + Heun) on a smooth nonlinear pulse.
 
-Errors are measured between successive refinements (the finer solution averaged
-onto the coarser cells), in L1 of the velocity, at a time before the pulse
-reaches the ends.  Measured on this set-up (N = 100 ... 1600, MC limiter,
-CFL 0.5): single vessel 1.80, 1.83, 1.93; through a 1-1 static-pressure
-junction joining different vessels 1.85, 1.69, 1.60 (the junction costs order;
-see the note on issue 4).  First order gives 0.88 ... 0.93.
+Errors are measured between successive refinements (the finer solution averaged onto the
+coarser cells), in L1 of the velocity, at a time before the pulse reaches the ends.  Measured
+on this set-up (N = 100 ... 1600, MC limiter, CFL 0.5): single vessel 1.70, 1.77, 1.91; first
+order 0.88 ... 0.93.  Through nodes: ``test_second_order_nodes.py``.
+
+Why the order used to drop through a junction (1.85, 1.69, 1.60 with the first version of the
+scheme, 1.78, 1.65, 1.63 now, with the same bump across a 1-1 junction of different
+vessels): the bump is still 6 % of its peak at the
+junction at ``t = 0``, and the initial data do not satisfy the junction conditions there
+(pressure is continuous, but the flow ``A u`` jumps with the area).  That is a small Riemann
+problem at the junction; its waves are discontinuities, which no scheme resolves at second
+order.  ``test_nonequilibrium_initial_data_at_a_junction_costs_order`` keeps that finding
+checked; with data in equilibrium at the node the order is >= 1.8 on the finest pairs.
+
+Also here: rest states stay at rest across taper, the fused step equals the
+``face_fluxes`` + ``update`` path, and the order-comparison example runs.
 """
+
+import importlib.util
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import vesselnet
-from vesselnet import model
+from vesselnet import kernels, model
 from vesselnet.layout import Layout
 from vesselnet.simulation import make_scheme
 
+ROOT = Path(__file__).resolve().parents[1]
 WALL = {"young_modulus": 3e6, "thickness": 0.05}
 
 
@@ -58,12 +72,13 @@ def observed_orders(order, junction, Ns=(100, 200, 400, 800, 1600)):
 
 def test_second_order_single_vessel():
     orders = observed_orders(2, junction=False)
-    assert orders[-1] >= 1.8, orders
+    assert orders[-1] >= 1.8 and min(orders) >= 1.65, orders
 
 
-def test_second_order_through_static_junction():
+def test_nonequilibrium_initial_data_at_a_junction_costs_order():
+    """The old junction set-up: a bump that overlaps the junction at t = 0 (see the docstring)."""
     orders = observed_orders(2, junction=True)
-    assert min(orders) >= 1.5, orders
+    assert orders[-1] < 1.7 and orders[-1] < orders[0] - 0.1, orders
 
 
 def test_first_order_is_first_order():
@@ -82,3 +97,34 @@ def test_second_order_keeps_rest_in_tapered_vessel(limiter):
     res = vesselnet.simulate(net, t_end=0.01)
     np.testing.assert_allclose(res.states[-1, 0], res.states[0, 0], rtol=1e-13)
     assert np.abs(res.states[-1, 1]).max() < 1e-9
+
+
+@pytest.mark.parametrize("limiter", ["minmod", "mc"])
+def test_fused_stage_equals_face_fluxes_and_update(limiter):
+    """The step's fused stage (no stored interior faces) is the update with ``face_fluxes``."""
+    net = pulse_network(200, 2, junction=True, limiter=limiter)
+    lay = Layout(net)
+    scheme = make_scheme(lay, net.solver)
+    U = lay.initial_state()
+    x = np.concatenate([v.cell_centres() + 5.0 * k for k, v in enumerate(net.vessels)])
+    U[0] = model.area_from_pressure(4000.0 * np.sin(x) ** 2, lay.A0, lay.beta, lay.A_c, lay.p_ext)
+    U[1] = 30.0 * np.cos(2 * x)
+    scheme.initialise(U)
+    lam = 1.1 * scheme.speed(U)
+    dt = 0.5 * lay.dx.min() / lam
+    fused = np.empty_like(U)
+    scheme._stage(U, lam, 0.0, dt, fused)
+    FL, FR = scheme.face_fluxes(U, lam, 0.0)
+    plain = np.empty_like(U)
+    assert kernels.update(U, FL, FR, scheme.inv_dx, lay.K_R, dt, plain) == -1
+    np.testing.assert_array_equal(fused, plain)
+
+
+def test_order_comparison_example_runs(tmp_path):
+    spec = importlib.util.spec_from_file_location("order_comparison",
+                                                  ROOT / "examples" / "order_comparison.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    paths = mod.main(out_dir=tmp_path, cells=40, quick=True)
+    for path in paths:
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and path.stat().st_size > 10_000

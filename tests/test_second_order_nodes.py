@@ -15,9 +15,11 @@ the order through a junction used to drop at the finest pairs (the old bump was 
 peak at the junction).  At ``T`` the pulse has crossed the node; no wave reaches an outer end.
 
 Errors between successive refinements (``N = 200 ... 1600`` cells per 5 cm, the finer solution
-averaged onto the coarser cells): ``sum_vessels dx (sum |dA| / A0 + sum |du| / c0)``, MC limiter,
-CFL 0.5.  Measured: junction 1.83, 1.91; bifurcation 1.85, 1.92; Windkessel 1.96, 1.92
-(capacitor pressure 2.03, 2.02); tip 1.98, 1.95.  docs/orders.md has the table, minmod too.
+averaged onto the coarser cells): ``sum_vessels dx (sum |dA| / A0 + sum |du| / c0)``, CFL 0.5.
+Measured with MC: junction 1.83, 1.91; bifurcation 1.85, 1.92; Windkessel 1.96, 1.92
+(capacitor pressure 2.04, 2.03); tip 1.99, 1.94; with mc-smooth: junction 2.01, 2.01;
+bifurcation 2.02, 2.01; Windkessel 1.99, 2.00 (capacitor 1.98, 1.99); tip 2.15, 2.06.
+docs/orders.md has the table, minmod (slower to reach its asymptotic order) too.
 
 Also here: the first-order node conditions fed with the reconstructed traces MUSCLScheme hands
 them (equilibrium traces, and the fluxes satisfy each node's mass and pressure conditions), a
@@ -108,8 +110,9 @@ def run(net, T, U=None):
 T_END = {"junction": 0.01, "bifurcation": 0.01, "windkessel": 0.012, "tip": 0.01}
 
 
-def observed_orders(case, limiter="mc", ns=NS):
-    runs = [run(case_network(case, n, limiter), T_END[case]) for n in ns]
+def observed_orders(case, limiter="mc", ns=NS, order=2, cfl=None):
+    """Observed orders of the successive pairs of ``ns``, of the capacitor pressure, and the errors."""
+    runs = [run(case_network(case, n, limiter, order, cfl), T_END[case]) for n in ns]
     errs, node_errs = [], []
     for (lc, Uc, sc), (lf, Uf, sf) in zip(runs, runs[1:]):
         e = 0.0
@@ -128,9 +131,10 @@ def observed_orders(case, limiter="mc", ns=NS):
     return order(errs), order(node_errs), errs
 
 
+@pytest.mark.parametrize("limiter", ["mc", "mc-smooth"])
 @pytest.mark.parametrize("case", ["junction", "bifurcation", "windkessel", "tip"])
-def test_observed_order_through_node(case, record_property):
-    orders, node_orders, errs = observed_orders(case)
+def test_observed_order_through_node(case, limiter, record_property):
+    orders, node_orders, errs = observed_orders(case, limiter)
     record_property("orders", orders)
     assert np.all(np.diff(errs) < 0), errs
     assert min(orders) >= 1.8, orders
@@ -330,15 +334,15 @@ def test_volume_balance_second_order_network():
             if b.cell.shape[1] == 1 for j in range(b.cell.shape[0])]
     tip_cell = lay.block("d1").stop - 1
     stage_in = []
-    face_fluxes = scheme.face_fluxes
+    stage = scheme._stage
 
-    def recording(U_, lam, t):
-        FL, FR = face_fluxes(U_, lam, t)
+    def recording(U_, lam, t, dt, out):  # the fluxes of the faces at vessel ends of a stage
+        stage(U_, lam, t, dt, out)
+        FL, FR = scheme._FLm, scheme._FRm
         inflow = sum(s * (FL[0, i] if s > 0 else FR[0, i]) for i, s in ends)
         stage_in.append(inflow - A_c * abs(U_[2, tip_cell]))
-        return FL, FR
 
-    scheme.face_fluxes = recording
+    scheme._stage = recording
     V0 = float(np.sum(U[0] * dx))
     expected, t = 0.0, 0.0
     for _ in range(400):

@@ -5,6 +5,12 @@ The formulas are not repeated here: the tube law and fluxes of
 scalars and arrays), and the kernels only arrange the loops over the flat cell
 array.  Every kernel is cached on disk (``cache=True``); the first call of a
 fresh installation compiles them (a few seconds, reported by the benchmark).
+
+A first-order step is :func:`interior_fluxes` and :func:`advance_cells` around
+the node batches (``docs/performance.md``).  The loops are written so that the
+compiler vectorises them without fast-math (results stay those of IEEE
+arithmetic): helpers take scalars, loads come before stores, and the arrays a
+loop writes are separate objects.
 """
 
 from __future__ import annotations
@@ -14,8 +20,9 @@ from numba import njit
 
 from . import model
 
-__all__ = ["jit", "speed", "interior_fluxes", "central_flux", "central_fluxes", "update",
-           "advance_cells", "gather", "scatter"]
+__all__ = ["jit", "speed", "interior_fluxes", "advance_cells", "central_flux", "central_fluxes",
+           "conservative", "friction", "update", "area_jump", "face_law", "law_area_jump",
+           "catheter_passthrough", "gather", "scatter"]
 
 
 def jit(func):
@@ -43,14 +50,25 @@ def _cell_speed(A, u, w, beta, A_c, catheter, rho):
 
 
 @jit
+def face_law(A0l, A0r, betal, betar, A_cl, A_cr, p_extl, p_extr):
+    """Tube law of a face between two cells: the means ``(A0, beta, A_c, p_ext)`` of both."""
+    return (0.5 * (A0l + A0r), 0.5 * (betal + betar), 0.5 * (A_cl + A_cr),
+            0.5 * (p_extl + p_extr))
+
+
+@jit
+def law_area_jump(pl, pr, A0, beta, A_c, p_ext):
+    """Difference of the areas of the pressures ``pr`` and ``pl`` under one tube law."""
+    return (area_from_pressure(pr, A0, beta, A_c, p_ext)
+            - area_from_pressure(pl, A0, beta, A_c, p_ext))
+
+
+@jit
 def mean_law_area_jump(pl, pr, A0l, A0r, betal, betar, A_cl, A_cr, p_extl, p_extr):
     """:func:`area_jump` where the tube laws left and right of a face differ: the areas of
-    the two pressures with the face's mean properties (scalars)."""
-    a0 = 0.5 * (A0l + A0r)
-    b = 0.5 * (betal + betar)
-    ac = 0.5 * (A_cl + A_cr)
-    pe = 0.5 * (p_extl + p_extr)
-    return area_from_pressure(pr, a0, b, ac, pe) - area_from_pressure(pl, a0, b, ac, pe)
+    the two pressures with the face's mean properties (:func:`face_law`; scalars)."""
+    a0, b, ac, pe = face_law(A0l, A0r, betal, betar, A_cl, A_cr, p_extl, p_extr)
+    return law_area_jump(pl, pr, a0, b, ac, pe)
 
 
 @jit
@@ -146,18 +164,23 @@ def _cell(A, u, w, A0, beta, A_c, p_ext, L, T, rho):
 
 
 @jit
-def interior_fluxes(U, A0, beta, A_c, p_ext, catheter, rho, fix, flags, p, f1, fast, D, old,
-                    gidx, G):
+def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, old, gidx, G):
     """Everything of a first-order step that is per cell before the node conditions.
 
+    ``law`` holds the per-cell tube law, rows ``A0, beta, A_c, p_ext`` (one
+    argument: each costs time per call; but the arrays written in the loops
+    are separate, else the loops are not vectorised).
     One pass over the cells gives the pressure ``p``, the physical flux ``f1 =
     u^2/2 + p/rho`` of the velocity equation (the other two, ``A u`` and
-    ``w^2/2``, are recomputed where needed: cheaper than storing them), the
-    area difference ``D[j] = A[j+1] - A[j]`` across the face ``j | j+1`` and
-    a copy of the rows ``A, u`` of ``U`` in ``old`` (for
-    :func:`advance_cells`).  On the runs ``fix[k, 0] <= j < fix[k, 1]`` where
-    the tube law changes inside a vessel ``D`` is the taper-aware
-    :func:`mean_law_area_jump`.  The traces ``(A, u, w, v_A, v_u, p)`` of the
+    ``w^2/2``, are recomputed where needed: cheaper than storing them) and a
+    copy of the rows ``A, u`` of ``U`` in ``old`` (for :func:`advance_cells`).
+    On the runs ``fix[k, 0] <= j < fix[k, 1]`` of faces ``j | j+1`` where the
+    tube law changes inside a vessel, ``D[j]`` receives the area difference
+    the central flux diffuses there, the taper-aware
+    :func:`mean_law_area_jump` (with the faces' laws :func:`face_law`
+    precomputed in ``fix_law``, shape ``(4, faces of the runs)``, in run
+    order); elsewhere it is ``A[j+1] - A[j]`` and computed where used
+    (:func:`_jump`).  The traces ``(A, u, w, v_A, v_u, p)`` of the
     cells ``gidx[0]`` are gathered into the flat ``G`` at ``gidx[1] + row *
     gidx[2]`` (all node batches at once).
 
@@ -175,40 +198,39 @@ def interior_fluxes(U, A0, beta, A_c, p_ext, catheter, rho, fix, flags, p, f1, f
     A = U[0]
     u = U[1]
     w = U[2]
+    A0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
     A_old = old[0]
     u_old = old[1]
     j = flags[0] if flags[0] < n else 0
     lam = _cell_speed(A[j], u[j], w[j], beta[j], A_c[j], catheter[j], rho)
     T = lam * (1.0 - SPEED_MARGIN)
     moving = False
-    for i in range(n - 1):
+    for i in range(n):
         # load first, store last: the loop vectorises
         a = A[i]
         v = u[i]
         ww = w[i]
         pi, hi, below = _cell(a, v, ww, A0[i], beta[i], A_c[i], p_ext[i], lam, T, rho)
-        D[i] = A[i + 1] - a
         fast[i] = 0 if below else 1
         moving |= ww != 0.0
         p[i] = pi
         f1[i] = hi
         A_old[i] = a
         u_old[i] = v
-    i = n - 1
-    pi, hi, below = _cell(A[i], u[i], w[i], A0[i], beta[i], A_c[i], p_ext[i], lam, T, rho)
-    fast[i] = 0 if below else 1
-    moving |= w[i] != 0.0
-    p[i] = pi
-    f1[i] = hi
-    A_old[i] = A[i]
-    u_old[i] = u[i]
     lam, j = _fastest(A, u, w, beta, A_c, catheter, rho, fast, lam, j)
     flags[0] = j
     flags[1] = moving
+    a0 = fix_law[0]
+    b0 = fix_law[1]
+    c0 = fix_law[2]
+    e0 = fix_law[3]
+    m = 0
     for k in range(fix.shape[0]):
-        for i in range(fix[k, 0], fix[k, 1]):
-            D[i] = mean_law_area_jump(p[i], p[i + 1], A0[i], A0[i + 1], beta[i], beta[i + 1],
-                                      A_c[i], A_c[i + 1], p_ext[i], p_ext[i + 1])
+        lo = fix[k, 0]
+        for i in range(lo, fix[k, 1]):
+            q = m + i - lo
+            D[i] = law_area_jump(p[i], p[i + 1], a0[q], b0[q], c0[q], e0[q])
+        m += fix[k, 1] - lo
     for q in range(gidx.shape[1]):
         i = gidx[0, q]
         b = gidx[1, q]
@@ -283,19 +305,31 @@ def update(U, FL, FR, inv_dx, K_R, dt, out):
     return -1 if ok else _first_bad(out)
 
 
+#: bits of the per-cell flags: first / last cell of a vessel, face ``j | j+1`` in a taper run
+FIRST, LAST, TAPERED = 1, 2, 4
+
+
 @jit
-def central_fluxes(U, f1, D, lam, FL, FR):
+def _jump(flag, D, Al, Ar):
+    """Area difference across a face: ``D`` where the tube law changes (``TAPERED``), else ``Ar - Al``."""
+    return D if flag & TAPERED else Ar - Al
+
+
+@jit
+def central_fluxes(U, f1, D, cflag, lam, FL, FR):
     """Central fluxes (17) of every face ``j | j+1`` into ``FR[:, j]`` and ``FL[:, j+1]``.
 
-    ``f1`` and ``D`` from :func:`interior_fluxes`; the faces between two
-    vessels get a meaningless value (overwritten by the node fluxes).
+    ``f1, D`` from :func:`interior_fluxes`, ``cflag`` the per-cell bits
+    ``FIRST | LAST | TAPERED``; the faces between two vessels get a
+    meaningless value (overwritten by the node fluxes).
     """
     h = 0.5 * lam
     A = U[0]
     u = U[1]
     w = U[2]
     for i in range(U.shape[1] - 1):
-        FR[0, i] = central_flux(A[i] * u[i], A[i + 1] * u[i + 1], D[i], h)
+        FR[0, i] = central_flux(A[i] * u[i], A[i + 1] * u[i + 1],
+                                _jump(cflag[i], D[i], A[i], A[i + 1]), h)
         FR[1, i] = central_flux(f1[i], f1[i + 1], u[i + 1] - u[i], h)
         FR[2, i] = central_flux(0.5 * w[i] * w[i], 0.5 * w[i + 1] * w[i + 1], w[i + 1] - w[i], h)
     for k in range(3):
@@ -306,21 +340,25 @@ def central_fluxes(U, f1, D, lam, FL, FR):
 
 
 @jit
-def advance_cells(U, f1, D, lam, dt, inv_dx, K_R, flags, ends, is_end, first, last, sidx, F, FL,
-                  FR, old):
+def advance_cells(U, lam, dt, f1, D, cflag, cellpar, flags, ends, sidx, F, faces, old):
     """The first-order update (16) of every cell, in place, with the face fluxes on the fly.
 
-    ``old`` holds the step-start rows ``A, u`` (from :func:`interior_fluxes`);
-    the ``w`` row is copied here.  The caller restores ``U`` from ``old`` if the
-    step fails.  Interior faces get the central flux (17) of the physical
-    fluxes (``f1`` from :func:`interior_fluxes`, ``A u`` and ``w^2/2``
-    recomputed) and ``D``, computed while updating -- the face arrays are not
-    stored.  The node fluxes of end ``q`` (rows F_A, F_u, H at ``F[sidx[1, q] +
-    row * sidx[2, q]]``) are written to the left face ``FL[:, sidx[0, q]]`` of
-    its cell where ``sidx[3, q] > 0`` (vessel start), else to the right face
-    ``FR``; the cells next to a node, ``ends`` (flagged ``is_end``, ``first`` /
-    ``last``), are then updated with them.  Returns whether the new state is
-    admissible (positive areas, finite values).
+    ``f1, D`` are from :func:`interior_fluxes`, ``cflag`` holds the per-cell
+    bits ``FIRST | LAST | TAPERED``, ``cellpar`` the rows ``1/dx, K_R``,
+    ``faces`` the face fluxes ``FL, FR``.  ``old`` holds the step-start rows
+    ``A, u`` (from :func:`interior_fluxes`); the ``w`` row is copied here.  The
+    caller restores ``U`` from ``old`` if the step fails.
+
+    Interior faces get the central flux (17) of the physical fluxes (``f1``,
+    ``A u`` and ``w^2/2`` recomputed) and the area jumps (:func:`_jump`),
+    computed while updating -- the interior face fluxes are not stored.  The
+    node fluxes of end ``q`` (rows F_A, F_u, H at ``F[sidx[1, q] + row *
+    sidx[2, q]]``) are written to the left face ``FL[:, sidx[0, q]]`` of its
+    cell where ``sidx[3, q] > 0`` (vessel start), else to the right face
+    ``FR``; the cells next to a node, ``ends`` (flagged ``FIRST`` / ``LAST``),
+    are then updated with them (and their other face flux is recorded in
+    ``FL`` / ``FR`` too).  Returns whether the new state is admissible
+    (positive areas, finite values).
 
     Where :func:`interior_fluxes` found every ``w`` zero (``flags[1] == 0``) the
     ``w`` row is neither updated (it stays zero, exactly what the update would
@@ -329,6 +367,10 @@ def advance_cells(U, f1, D, lam, dt, inv_dx, K_R, flags, ends, is_end, first, la
     n = U.shape[1]
     h = 0.5 * lam
     moving = flags[1] != 0
+    inv_dx = cellpar[0]
+    K_R = cellpar[1]
+    FL = faces[0]
+    FR = faces[1]
     A = U[0]
     u = U[1]
     w = U[2]
@@ -346,14 +388,16 @@ def advance_cells(U, f1, D, lam, dt, inv_dx, K_R, flags, ends, is_end, first, la
         v0 = uo[i - 1]
         v1 = uo[i]
         v2 = uo[i + 1]
-        an = conservative(a1, central_flux(a0 * v0, a1 * v1, D[i - 1], h),
-                          central_flux(a1 * v1, a2 * v2, D[i], h), r)
+        an = conservative(a1, central_flux(a0 * v0, a1 * v1, _jump(cflag[i - 1], D[i - 1], a0, a1),
+                                           h),
+                          central_flux(a1 * v1, a2 * v2, _jump(cflag[i], D[i], a1, a2), h), r)
         vn = friction(conservative(v1, central_flux(f1[i - 1], f1[i], v1 - v0, h),
                                    central_flux(f1[i], f1[i + 1], v2 - v1, h), r),
                       v1, a1, K_R[i], dt)
+        # every load before the stores (else the loop is not vectorised)
+        ok &= ((an > 0.0) & np.isfinite(vn)) | ((cflag[i] & (FIRST | LAST)) != 0)
         A[i] = an
         u[i] = vn
-        ok &= ((an > 0.0) & np.isfinite(vn)) | is_end[i]
     if moving:
         for i in range(n):
             wo[i] = w[i]
@@ -364,8 +408,8 @@ def advance_cells(U, f1, D, lam, dt, inv_dx, K_R, flags, ends, is_end, first, la
             wn = conservative(w1, central_flux(0.5 * w0 * w0, 0.5 * w1 * w1, w1 - w0, h),
                               central_flux(0.5 * w1 * w1, 0.5 * w2 * w2, w2 - w1, h),
                               dt * inv_dx[i])
+            ok &= np.isfinite(wn) | ((cflag[i] & (FIRST | LAST)) != 0)
             w[i] = wn
-            ok &= np.isfinite(wn) | is_end[i]
     for q in range(sidx.shape[1]):
         i = sidx[0, q]
         b = sidx[1, q]
@@ -376,13 +420,15 @@ def advance_cells(U, f1, D, lam, dt, inv_dx, K_R, flags, ends, is_end, first, la
         side[2, i] = F[b + 2 * st]
     for e in range(ends.size):
         i = ends[e]
-        if not first[i]:
-            FL[0, i] = central_flux(Ao[i - 1] * uo[i - 1], Ao[i] * uo[i], D[i - 1], h)
+        if not cflag[i] & FIRST:
+            FL[0, i] = central_flux(Ao[i - 1] * uo[i - 1], Ao[i] * uo[i],
+                                    _jump(cflag[i - 1], D[i - 1], Ao[i - 1], Ao[i]), h)
             FL[1, i] = central_flux(f1[i - 1], f1[i], uo[i] - uo[i - 1], h)
             FL[2, i] = central_flux(0.5 * wo[i - 1] * wo[i - 1], 0.5 * wo[i] * wo[i],
                                     wo[i] - wo[i - 1], h)
-        if not last[i]:
-            FR[0, i] = central_flux(Ao[i] * uo[i], Ao[i + 1] * uo[i + 1], D[i], h)
+        if not cflag[i] & LAST:
+            FR[0, i] = central_flux(Ao[i] * uo[i], Ao[i + 1] * uo[i + 1],
+                                    _jump(cflag[i], D[i], Ao[i], Ao[i + 1]), h)
             FR[1, i] = central_flux(f1[i], f1[i + 1], uo[i + 1] - uo[i], h)
             FR[2, i] = central_flux(0.5 * wo[i] * wo[i], 0.5 * wo[i + 1] * wo[i + 1],
                                     wo[i + 1] - wo[i], h)
@@ -438,217 +484,407 @@ def scatter(FL, FR, cell, orientation, F_A, F_u, H):
 
 # -- second order (MUSCL) ------------------------------------------------------------------
 #
-# Slopes are limited in the characteristic variables W+- = u +- p / z (z = rho c of the
-# cell) of the linearised system in (p, u) -- componentwise limiting of (p, u) lets a
-# Riemann problem grow new oscillations -- and the catheter velocity w by itself.  Face
-# values are p +- s_p/2 (then A from the tube law, so rest states stay at rest across
-# taper and property jumps), u +- s_u/2, w +- s_w/2.  An end cell (next to a node) first
-# gets the one-sided difference towards the interior; :func:`limit_ends` then limits it
-# against the node's ghost state (numerics.md section 5).
+# State of a stage: the cell pressures ``pc``, the wave impedances ``zc = rho c``, the
+# slopes ``S`` (rows p, u, w; per cell width) and the face areas ``AF`` (rows left, right).
+# The face of cell i on side ``d`` (-1 left, +1 right) has the pressure ``pc + d S_p / 2``
+# and the area of that pressure by the tube law (so that rest states stay at rest across
+# taper and property jumps), ``u + d S_u / 2`` and ``w + d S_w / 2``.  Slopes of ``(p, u)``
+# are limited in the characteristic variables ``W+- = u +- p / z`` of the linearised
+# system -- componentwise limiting of ``(p, u)`` lets Riemann problems grow new
+# oscillations -- and ``w`` by itself.  A cell next to a node takes the one-sided
+# difference towards the interior, limited by minmod against its neighbour's slope
+# (:func:`reconstruct`) and then against the node's ghost state (:func:`limit_ends`;
+# numerics.md section 5).  Node traces and fluxes use the flat buffers of all batches
+# (``G``, ``F`` with the index maps ``gidx``, ``sidx`` of :class:`~vesselnet.scheme.CentralScheme`).
+# The helpers take scalars, so that the loops vectorise.
 
 @jit
 def limited_slope(dl, dr, limiter):
-    """Limited slope from the left and right differences; ``limiter`` 0: minmod, 1: MC."""
-    if dl * dr <= 0.0:
-        return 0.0
-    if limiter == 0:
-        return dl if abs(dl) < abs(dr) else dr
-    s = 1.0 if dl > 0.0 else -1.0
-    return s * min(2.0 * abs(dl), 2.0 * abs(dr), 0.5 * abs(dl + dr))
+    """Limited slope from the left and right differences; ``limiter`` 0: minmod, 1: MC.
+
+    Branch-free: ``(sign dl + sign dr) / 2 * min(...)`` is 0 where the signs differ.
+    """
+    s = 0.5 * (np.copysign(1.0, dl) + np.copysign(1.0, dr))
+    m = min(abs(dl), abs(dr))
+    if limiter == 1:
+        m = min(2.0 * m, 0.5 * abs(dl + dr))
+    return s * m
 
 
 @jit
 def _minmod(a, b):
-    if a * b <= 0.0:
-        return 0.0
-    return a if abs(a) < abs(b) else b
+    return 0.5 * (np.copysign(1.0, a) + np.copysign(1.0, b)) * min(abs(a), abs(b))
 
 
 @jit
 def _char_slopes(dlp, dlu, drp, dru, z, limiter):
     """Slopes ``(s_p, s_u)`` limited in ``W+- = u +- p / z`` from left and right differences."""
-    sP = limited_slope(dlu + dlp / z, dru + drp / z, limiter)
-    sM = limited_slope(dlu - dlp / z, dru - drp / z, limiter)
+    iz = 1.0 / z
+    sP = limited_slope(dlu + dlp * iz, dru + drp * iz, limiter)
+    sM = limited_slope(dlu - dlp * iz, dru - drp * iz, limiter)
     return 0.5 * z * (sP - sM), 0.5 * (sP + sM)
 
 
 @jit
-def _faces(U, pc, A0, beta, A_c, p_ext, i, sp, su, sw, UL, UR):
-    """Face values of cell ``i`` from its slopes; cell average if a face area is not positive."""
-    aL = area_from_pressure(pc[i] - 0.5 * sp, A0[i], beta[i], A_c[i], p_ext[i])
-    aR = area_from_pressure(pc[i] + 0.5 * sp, A0[i], beta[i], A_c[i], p_ext[i])
-    if aL > 0.0 and aR > 0.0:
-        UL[0, i] = aL
-        UR[0, i] = aR
-    else:
-        UL[0, i] = U[0, i]
-        UR[0, i] = U[0, i]
-    UL[1, i] = U[1, i] - 0.5 * su
-    UR[1, i] = U[1, i] + 0.5 * su
-    UL[2, i] = U[2, i] - 0.5 * sw
-    UR[2, i] = U[2, i] + 0.5 * sw
+def _face_areas(A, p, sp, A0, beta, A_c, p_ext):
+    """``(A_left, A_right, s_p)`` of a cell; ``s_p = 0`` (both faces ``A``) if a face area is not positive."""
+    aL = area_from_pressure(p - 0.5 * sp, A0, beta, A_c, p_ext)
+    aR = area_from_pressure(p + 0.5 * sp, A0, beta, A_c, p_ext)
+    ok = (aL > 0.0) & (aR > 0.0) & (sp != 0.0)
+    return (aL if ok else A), (aR if ok else A), (sp if ok else 0.0)
 
 
 @jit
-def _interior_slopes(U, pc, i, z, limiter):
-    """Limited slopes ``(s_p, s_u, s_w)`` of a cell ``i`` with neighbours ``i -+ 1``."""
-    sp, su = _char_slopes(pc[i] - pc[i - 1], U[1, i] - U[1, i - 1],
-                          pc[i + 1] - pc[i], U[1, i + 1] - U[1, i], z, limiter)
-    sw = limited_slope(U[2, i] - U[2, i - 1], U[2, i + 1] - U[2, i], limiter)
-    return sp, su, sw
+def _face(Af, u, w, p, sp, su, sw, d, rho):
+    """Face value on side ``d`` (+-1) with area ``Af`` and its physical fluxes.
+
+    Returns ``(u, w, p, A u, u^2/2 + p/rho, w^2/2)`` of the face.
+    """
+    pf = p + 0.5 * d * sp
+    uf = u + 0.5 * d * su
+    wf = w + 0.5 * d * sw
+    return uf, wf, pf, Af * uf, energy_flux(uf, pf, rho), 0.5 * wf * wf
+
+
+#: largest ratio of the second differences in a smooth region (limiter ``mc-smooth``)
+SMOOTH_RATIO = 3.0
 
 
 @jit
-def reconstruct(U, A0, beta, A_c, p_ext, rho, first, last, limiter, pc, S, UL, UR):
-    """MUSCL face values ``UL, UR`` of ``(A, u, w)``; cell pressures ``pc``, slopes ``S``.
+def _smooth(Dm, D0, Dp):
+    """Whether a variable with the second differences ``Dm, D0, Dp`` at cells ``i-1, i, i+1`` is smooth at ``i``.
 
-    ``S`` holds the slopes (per cell width) of ``p, u, w``.  Interior cells:
-    limited in ``W+- = u +- p/(rho c)`` and ``w``.  Cells at a vessel end: the
-    one-sided difference towards the interior, limited by minmod (in the same
-    variables) against the slope of the interior neighbour -- a second-order
-    extrapolation for smooth flow that does not extrapolate across a
-    discontinuity one cell inside -- and later against the node by
-    :func:`limit_ends`.  A one-cell vessel has zero slopes.
+    Smooth: the three have one sign and differ by at most a factor
+    ``SMOOTH_RATIO``.  A discontinuity, a kink (the corner of a rarefaction) or
+    an oscillation breaks one of the two; the central slope may then not
+    replace the limited one.
+    """
+    a = abs(Dm)
+    b = abs(D0)
+    c = abs(Dp)
+    return ((Dm * D0 > 0.0) & (Dp * D0 > 0.0)
+            & (max(max(a, b), c) <= SMOOTH_RATIO * min(min(a, b), c)))
+
+
+@jit
+def _smooth_char(d0p, d1p, d2p, d3p, d0u, d1u, d2u, d3u, iz, inner, sp, su):
+    """``(s_W+, s_W-)`` of ``mc-smooth`` from the four differences of ``p`` and ``u`` around a cell.
+
+    The MC slopes ``sp, su`` (in ``p, u``) are kept for a ``W`` that is not
+    smooth (or where the five cells are not in one vessel, ``inner`` false).
+    """
+    a0 = d0u + d0p * iz
+    a1 = d1u + d1p * iz
+    a2 = d2u + d2p * iz
+    a3 = d3u + d3p * iz
+    b0 = d0u - d0p * iz
+    b1 = d1u - d1p * iz
+    b2 = d2u - d2p * iz
+    b3 = d3u - d3p * iz
+    okP = inner & _smooth(a1 - a0, a2 - a1, a3 - a2)
+    okM = inner & _smooth(b1 - b0, b2 - b1, b3 - b2)
+    sP = 0.5 * (a1 + a2) if okP else su + sp * iz
+    sM = 0.5 * (b1 + b2) if okM else su - sp * iz
+    return sP, sM
+
+
+@jit
+def reconstruct(U, A0, beta, A_c, p_ext, rho, first, last, ends, inner5, limiter, pc, zc, S,
+                AF, W):
+    """Cell pressures ``pc``, impedances ``zc = rho c``, limited slopes ``S``, face areas ``AF``.
+
+    Interior cells: slopes limited (``limiter`` 0 minmod, 1 MC) in
+    ``W+- = u +- p/(rho c)`` and ``w``; ``limiter`` 2 (``mc-smooth``) is MC
+    except where a variable is smooth over the five cells ``i-2 .. i+2`` of
+    one vessel (:func:`_smooth_slope`): there its central slope, so that
+    smooth extrema are not clipped.  Cells at a vessel end (``ends``,
+    flagged in ``first`` / ``last``): the one-sided difference towards the
+    interior, limited by minmod in the same variables against the slope of the
+    interior neighbour -- a second-order extrapolation for smooth flow that
+    does not extrapolate a discontinuity one cell inside; :func:`limit_ends`
+    then limits it against the node.  One-cell vessels have zero slopes.  A
+    pressure slope that would give a face a non-positive area is set to zero.
+    ``inner5`` flags the cells ``i`` whose five cells ``i-2 .. i+2`` lie in one
+    vessel (``mc-smooth``); ``W`` is unused work space.
     """
     n = U.shape[1]
+    A = U[0]
+    u = U[1]
+    w = U[2]
+    Sp = S[0]
+    Su = S[1]
+    Sw = S[2]
     for i in range(n):
-        pc[i] = pressure(U[0, i], A0[i], beta[i], A_c[i], p_ext[i])
-    for i in range(n):
-        z = rho * wave_speed(U[0, i], beta[i], A_c[i], rho)
+        a = A[i]
+        pc[i] = pressure(a, A0[i], beta[i], A_c[i], p_ext[i])
+        zc[i] = rho * wave_speed(a, beta[i], A_c[i], rho)
+    # every cell 1 .. n-2 as if interior (the end cells are redone below)
+    lim = 1 if limiter == 2 else limiter
+    for i in range(1, n - 1):
+        p0 = pc[i - 1]
+        p1 = pc[i]
+        p2 = pc[i + 1]
+        u0 = u[i - 1]
+        u1 = u[i]
+        u2 = u[i + 1]
+        sp, su = _char_slopes(p1 - p0, u1 - u0, p2 - p1, u2 - u1, zc[i], lim)
+        Sp[i] = sp
+        Su[i] = su
+    if limiter == 2:
+        # mc-smooth: where a characteristic variable is smooth over the five cells i-2 .. i+2
+        # (of one vessel), its central slope replaces the MC slope: smooth extrema are not
+        # clipped
+        for i in range(2, n - 2):
+            z = zc[i]
+            iz = 1.0 / z
+            f = inner5[i]
+            d0p = pc[i - 1] - pc[i - 2]
+            d1p = pc[i] - pc[i - 1]
+            d2p = pc[i + 1] - pc[i]
+            d3p = pc[i + 2] - pc[i + 1]
+            d0u = u[i - 1] - u[i - 2]
+            d1u = u[i] - u[i - 1]
+            d2u = u[i + 1] - u[i]
+            d3u = u[i + 2] - u[i + 1]
+            sP, sM = _smooth_char(d0p, d1p, d2p, d3p, d0u, d1u, d2u, d3u, iz, f, Sp[i], Su[i])
+            Sp[i] = 0.5 * z * (sP - sM)
+            Su[i] = 0.5 * (sP + sM)
+    moving = False
+    for i in range(1, n - 1):
+        Sw[i] = limited_slope(w[i] - w[i - 1], w[i + 1] - w[i], lim)
+        moving |= w[i] != 0.0
+    if limiter == 2 and moving:
+        for i in range(2, n - 2):
+            if inner5[i] and _smooth(w[i] - 2.0 * w[i - 1] + w[i - 2],
+                                     w[i + 1] - 2.0 * w[i] + w[i - 1],
+                                     w[i + 2] - 2.0 * w[i + 1] + w[i]):
+                Sw[i] = 0.5 * (w[i + 1] - w[i - 1])
+    for e in range(ends.size):
+        i = ends[e]
         if first[i] and last[i]:
             sp = 0.0
             su = 0.0
             sw = 0.0
-        elif first[i] or last[i]:
+        else:
             j = i + 1 if first[i] else i - 1
             sg = 1.0 if first[i] else -1.0
             dp = sg * (pc[j] - pc[i])
-            du = sg * (U[1, j] - U[1, i])
-            dw = sg * (U[2, j] - U[2, i])
-            if first[j] or last[j]:  # two-cell vessel: the one-sided difference
+            du = sg * (u[j] - u[i])
+            dw = sg * (w[j] - w[i])
+            if first[j] or last[j]:  # a two-cell vessel: the one-sided difference
                 sp = dp
                 su = du
                 sw = dw
             else:
-                zj = rho * wave_speed(U[0, j], beta[j], A_c[j], rho)
-                np_, nu, nw = _interior_slopes(U, pc, j, zj, limiter)
-                sP = _minmod(du + dp / z, nu + np_ / z)
-                sM = _minmod(du - dp / z, nu - np_ / z)
-                sp = 0.5 * z * (sP - sM)
+                iz = 1.0 / zc[i]
+                sP = _minmod(du + dp * iz, S[1, j] + S[0, j] * iz)
+                sM = _minmod(du - dp * iz, S[1, j] - S[0, j] * iz)
+                sp = 0.5 * zc[i] * (sP - sM)
                 su = 0.5 * (sP + sM)
-                sw = _minmod(dw, nw)
-        else:
-            sp, su, sw = _interior_slopes(U, pc, i, z, limiter)
+                sw = _minmod(dw, S[2, j])
         S[0, i] = sp
         S[1, i] = su
         S[2, i] = sw
-        _faces(U, pc, A0, beta, A_c, p_ext, i, sp, su, sw, UL, UR)
+    AL = AF[0]
+    AR = AF[1]
+    for i in range(n):
+        aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], A0[i], beta[i], A_c[i], p_ext[i])
+        AL[i] = aL
+        AR[i] = aR
+        Sp[i] = sp
 
 
 @jit
-def limit_ends(g, F_A, F_u, H, cell, orientation, first, last, U, pc, A0, beta, A_c, p_ext,
-               rho, lam, S, UL, UR):
-    """Limit the slope of every end cell of a node batch against the node's ghost state.
+def gather_faces(U, pc, S, AF, rho, gidx, sidx, G):
+    """Traces ``(A, u, w, v_A, v_u, p)`` of every node end into the flat buffer ``G``.
 
-    ``g`` are the batch's traces (from the unlimited one-sided slopes) and
-    ``F_A, F_u, H`` the fluxes the node condition returned for them.  The
-    ghost state of an end is the intermediate state of the central flux
-    between trace and ghost, ``q* = q + s (F - f(q)) / lam`` (on the
-    half-Riemann lines, numerics.md section 2).  The end cell's slope is then
-    limited by minmod against ``2 s (q_i - q*)`` (the ghost sits half a cell
-    away), in ``W+- = u +- p/(rho c)`` and ``w``: the trace does not overshoot
-    the ghost state.  For smooth flow ``q*`` is the trace to second order, so
-    the limiting changes the slope by O(dx^2) and keeps second order; at a
-    discontinuity next to the node it removes the overshoot that unlimited
-    extrapolation would feed the node.
+    The left face of the cell at a vessel start (``sidx[3] > 0``), the right
+    face at a vessel end; the relaxation variables are the physical fluxes of
+    the face values (equilibrium traces).
     """
-    for j in range(cell.shape[0]):
-        for k in range(cell.shape[1]):
-            i = cell[j, k]
-            if first[i] and last[i]:
-                continue
-            s = orientation[j, k]
-            Ag = g[0, j, k] + s * (F_A[j, k] - g[3, j, k]) / lam
-            ug = g[1, j, k] + s * (F_u[j, k] - g[4, j, k]) / lam
-            wg = g[2, j, k] + s * (H[j, k] - 0.5 * g[2, j, k] * g[2, j, k]) / lam
+    for q in range(gidx.shape[1]):
+        i = gidx[0, q]
+        b = gidx[1, q]
+        st = gidx[2, q]
+        left = sidx[3, q] > 0
+        Af = AF[0, i] if left else AF[1, i]
+        uf, wf, pf, fA, fu, fw = _face(Af, U[1, i], U[2, i], pc[i], S[0, i], S[1, i], S[2, i],
+                                       -1.0 if left else 1.0, rho)
+        G[b] = Af
+        G[b + st] = uf
+        G[b + 2 * st] = wf
+        G[b + 3 * st] = fA
+        G[b + 4 * st] = fu
+        G[b + 5 * st] = pf
+
+
+@jit
+def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, A0, beta, A_c, p_ext,
+               rho, lam, S, AF):
+    """Limit the slope of the end cells ``which`` (entries of ``gidx``) against their ghost states.
+
+    ``G`` holds the traces (from :func:`reconstruct`) and ``F`` (rows ``F_A,
+    F_u, H``) the fluxes the node conditions returned for them.  The ghost
+    state of an end is the intermediate state of the central flux between
+    trace and ghost, ``q* = q + s (F - f(q)) / lam`` (on the half-Riemann
+    lines, numerics.md section 2).  The end cell's slope is then limited by
+    minmod against ``2 s (q_i - q*)`` (the ghost sits half a cell away), in
+    ``W+- = u +- p/(rho c)`` and ``w``: the trace does not overshoot the ghost
+    state.  For smooth flow ``q*`` is the trace to second order, so the slope
+    changes by O(dx^2) and the scheme stays second order; at a discontinuity
+    next to the node it removes the overshoot the extrapolation would feed
+    the node.
+
+    At a boundary (``boundary[q]``: one end per node) with supercritical
+    inflow (``s u >= c``) both characteristics enter the vessel and nothing
+    inside it is upwind: the trace is the cell average (zero slopes).
+    (Without this, a shock reaching the pressure inlet of the
+    occlusion-aspiration experiment grows without bound.)
+    """
+    for e in range(which.size):
+        q = which[e]
+        i = gidx[0, q]
+        if first[i] and last[i]:
+            continue
+        b = gidx[1, q]
+        st = gidx[2, q]
+        bf = sidx[1, q]
+        sf = sidx[2, q]
+        s = sidx[3, q]
+        z = zc[i]
+        if boundary[q] and s * U[1, i] * rho >= z:
+            sp = 0.0
+            S[1, i] = 0.0
+            S[2, i] = 0.0
+        else:
+            Ag = G[b] + s * (F[bf] - G[b + 3 * st]) / lam
+            ug = G[b + st] + s * (F[bf + sf] - G[b + 4 * st]) / lam
+            wt = G[b + 2 * st]
+            wg = wt + s * (F[bf + 2 * sf] - 0.5 * wt * wt) / lam
             pg = pressure(Ag, A0[i], beta[i], A_c[i], p_ext[i]) if Ag + A_c[i] > 0.0 else pc[i]
             # outer difference per cell width, in the +x direction
             dp = 2.0 * s * (pc[i] - pg)
             du = 2.0 * s * (U[1, i] - ug)
-            z = rho * wave_speed(U[0, i], beta[i], A_c[i], rho)
-            sP = _minmod(S[1, i] + S[0, i] / z, du + dp / z)
-            sM = _minmod(S[1, i] - S[0, i] / z, du - dp / z)
+            iz = 1.0 / z
+            sP = _minmod(S[1, i] + S[0, i] * iz, du + dp * iz)
+            sM = _minmod(S[1, i] - S[0, i] * iz, du - dp * iz)
             sp = 0.5 * z * (sP - sM)
-            su = 0.5 * (sP + sM)
-            sw = _minmod(S[2, i], 2.0 * s * (U[2, i] - wg))
-            S[0, i] = sp
-            S[1, i] = su
-            S[2, i] = sw
-            _faces(U, pc, A0, beta, A_c, p_ext, i, sp, su, sw, UL, UR)
+            S[1, i] = 0.5 * (sP + sM)
+            S[2, i] = _minmod(S[2, i], 2.0 * s * (U[2, i] - wg))
+        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, A0[i], beta[i], A_c[i], p_ext[i])
+        AF[0, i] = aL
+        AF[1, i] = aR
+        S[0, i] = sp
 
 
 @jit
-def face_zero_slopes(U, pc, A0, beta, A_c, p_ext, cell, S, UL, UR):
-    """First-order (cell-average) faces for the end cells ``cell`` (fallback of a failing node)."""
+def zero_slopes(cell, U, S, AF):
+    """Zero slopes (cell-average traces) in the cells ``cell`` (fallback of a failing node)."""
     for j in range(cell.shape[0]):
         for k in range(cell.shape[1]):
             i = cell[j, k]
             S[0, i] = 0.0
             S[1, i] = 0.0
             S[2, i] = 0.0
-            _faces(U, pc, A0, beta, A_c, p_ext, i, 0.0, 0.0, 0.0, UL, UR)
+            AF[0, i] = U[0, i]
+            AF[1, i] = U[0, i]
 
 
 @jit
-def face_fluxes(UL, UR, A0, beta, A_c, p_ext, rho, lam, pL, pR, fL, fR, FL, FR):
-    """Central fluxes between the right face of cell ``j`` and the left face of ``j+1``.
+def muscl_faces(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, Fc):
+    """Central fluxes (17) of the reconstructed faces: ``Fc[:, j]`` between cells ``j, j+1``.
 
-    ``pL, pR, fL, fR`` are work arrays (pressures and physical fluxes of the
-    face values).  Faces at vessel ends are overwritten by the node fluxes.
+    Between the right face of cell ``j`` and the left face of ``j+1``; the faces
+    between two vessels get a meaningless value (the node fluxes replace it).
+    On the runs ``fix[k, 0] <= j < fix[k, 1]`` where the tube law changes
+    inside a vessel the area jump is the taper-aware
+    :func:`mean_law_area_jump` of the two face pressures.
     """
-    n = UL.shape[1]
-    for i in range(n):
-        pl = pressure(UL[0, i], A0[i], beta[i], A_c[i], p_ext[i])
-        pr = pressure(UR[0, i], A0[i], beta[i], A_c[i], p_ext[i])
-        pL[i] = pl
-        pR[i] = pr
-        fL[0, i] = UL[0, i] * UL[1, i]
-        fL[1, i] = energy_flux(UL[1, i], pl, rho)
-        fL[2, i] = 0.5 * UL[2, i] * UL[2, i]
-        fR[0, i] = UR[0, i] * UR[1, i]
-        fR[1, i] = energy_flux(UR[1, i], pr, rho)
-        fR[2, i] = 0.5 * UR[2, i] * UR[2, i]
     h = 0.5 * lam
-    for i in range(n - 1):
-        dA = area_jump(UR[0, i], UL[0, i + 1], pR[i], pL[i + 1], i, i + 1, A0, beta, A_c, p_ext)
-        a = 0.5 * (fR[0, i] + fL[0, i + 1]) - h * dA
-        b = 0.5 * (fR[1, i] + fL[1, i + 1]) - h * (UL[1, i + 1] - UR[1, i])
-        c = 0.5 * (fR[2, i] + fL[2, i + 1]) - h * (UL[2, i + 1] - UR[2, i])
-        FR[0, i] = a
-        FR[1, i] = b
-        FR[2, i] = c
-        FL[0, i + 1] = a
-        FL[1, i + 1] = b
-        FL[2, i + 1] = c
+    u = U[1]
+    w = U[2]
+    Sp = S[0]
+    Su = S[1]
+    Sw = S[2]
+    AL = AF[0]
+    AR = AF[1]
+    FA = Fc[0]
+    Fu = Fc[1]
+    Fw = Fc[2]
+    for j in range(U.shape[1] - 1):
+        i = j + 1
+        Al = AR[j]
+        Ar = AL[i]
+        ul, wl, pl, fAl, ful, fwl = _face(Al, u[j], w[j], pc[j], Sp[j], Su[j], Sw[j], 1.0, rho)
+        ur, wr, pr, fAr, fur, fwr = _face(Ar, u[i], w[i], pc[i], Sp[i], Su[i], Sw[i], -1.0, rho)
+        FA[j] = central_flux(fAl, fAr, Ar - Al, h)
+        Fu[j] = central_flux(ful, fur, ur - ul, h)
+        Fw[j] = central_flux(fwl, fwr, wr - wl, h)
+    for k in range(fix.shape[0]):
+        for j in range(fix[k, 0], fix[k, 1]):
+            i = j + 1
+            pl = pc[j] + 0.5 * S[0, j]
+            pr = pc[i] - 0.5 * S[0, i]
+            fAl = AF[1, j] * (u[j] + 0.5 * S[1, j])
+            fAr = AF[0, i] * (u[i] - 0.5 * S[1, i])
+            Fc[0, j] = central_flux(fAl, fAr, mean_law_area_jump(pl, pr, A0[j], A0[i], beta[j],
+                                                                 beta[i], A_c[j], A_c[i],
+                                                                 p_ext[j], p_ext[i]), h)
 
 
 @jit
-def gather_faces(UL, UR, A0, beta, A_c, p_ext, rho, cell, orientation, out):
-    """Traces ``(A, u, w, v_A, v_u, p)`` at node ends: left faces at vessel starts, right at ends.
+def face_arrays(Fc, first, last, FL, FR):
+    """Fill ``FL, FR`` (left / right face flux of every cell) from ``Fc``, except at vessel ends."""
+    n = FL.shape[1]
+    for k in range(3):
+        for j in range(n - 1):
+            if not last[j]:
+                FR[k, j] = Fc[k, j]
+            if not first[j + 1]:
+                FL[k, j + 1] = Fc[k, j]
 
-    The relaxation variables are the physical fluxes of the face values
-    (equilibrium traces).
+
+@jit
+def scatter_flat(sidx, F, FL, FR):
+    """Node fluxes of every end (flat buffer ``F``) into the left / right face of its cell."""
+    for q in range(sidx.shape[1]):
+        i = sidx[0, q]
+        b = sidx[1, q]
+        st = sidx[2, q]
+        side = FL if sidx[3, q] > 0 else FR
+        side[0, i] = F[b]
+        side[1, i] = F[b + st]
+        side[2, i] = F[b + 2 * st]
+
+
+@jit
+def muscl_update(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, first, last, inv_dx, K_R,
+                 dt, sidx, F, Fc, FL, FR, out):
+    """One forward-Euler stage ``out = U + dt L(U)`` of the reconstructed scheme.
+
+    The node fluxes (flat ``F``) go to the faces at vessel ends (``FL, FR``),
+    :func:`muscl_faces` gives the interior faces ``Fc``, then the update (16)
+    with friction: the left face of a cell is ``Fc[:, i-1]``, or ``FL[:, i]`` at
+    a vessel start; the right face ``Fc[:, i]``, or ``FR[:, i]`` at a vessel
+    end.  Returns the first cell whose new state is not admissible, or -1.
     """
-    for j in range(cell.shape[0]):
-        for k in range(cell.shape[1]):
-            i = cell[j, k]
-            F = UL if orientation[j, k] > 0 else UR
-            A = F[0, i]
-            u = F[1, i]
-            p = pressure(A, A0[i], beta[i], A_c[i], p_ext[i])
-            out[0, j, k] = A
-            out[1, j, k] = u
-            out[2, j, k] = F[2, i]
-            out[3, j, k] = A * u
-            out[4, j, k] = energy_flux(u, p, rho)
-            out[5, j, k] = p
+    scatter_flat(sidx, F, FL, FR)
+    muscl_faces(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, Fc)
+    n = U.shape[1]
+    ok = True
+    for i in range(n):
+        fi = first[i]
+        la = last[i]
+        lA = FL[0, i] if fi else Fc[0, i - 1]
+        lu = FL[1, i] if fi else Fc[1, i - 1]
+        lw = FL[2, i] if fi else Fc[2, i - 1]
+        rA = FR[0, i] if la else Fc[0, i]
+        ru = FR[1, i] if la else Fc[1, i]
+        rw = FR[2, i] if la else Fc[2, i]
+        A, uu, ww = _update_cell(U[0, i], U[1, i], U[2, i], lA, lu, lw, rA, ru, rw, inv_dx[i],
+                                 K_R[i], dt)
+        out[0, i] = A
+        out[1, i] = uu
+        out[2, i] = ww
+        ok &= _admissible(A, uu, ww)
+    return -1 if ok else _first_bad(out)

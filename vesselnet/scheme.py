@@ -18,7 +18,9 @@ One driver runs every network.  A step of the first-order scheme is
 
 All arrays are preallocated and the loops over cells are compiled
 (:mod:`vesselnet.kernels`); the step has no Python loop over vessels or nodes,
-only over node *batches* (one per node type and end count).
+only over node *batches* (one per node type and end count).  The first-order
+step fuses these stages into two compiled passes around the node batches
+(:class:`CentralScheme`); it allocates nothing.
 """
 
 from __future__ import annotations
@@ -28,11 +30,13 @@ import numpy as np
 from . import kernels
 from .errors import SimulationError
 from .layout import Layout
-from .nodes.base import EndTraces
+from .nodes.base import EndTraces, traces_of
 
 __all__ = ["CentralScheme"]
 
 _INF = float("inf")
+_interior_fluxes = kernels.interior_fluxes
+_advance_cells = kernels.advance_cells
 
 
 class _BatchPlan:
@@ -49,9 +53,11 @@ class _BatchPlan:
         self.condition = batch.condition
         self.cell = np.ascontiguousarray(batch.cell)
         self.orientation = np.ascontiguousarray(batch.orientation)
-        self.static = dict(A0=lay.A0[self.cell], beta=lay.beta[self.cell], A_c=lay.A_c[self.cell],
-                           p_ext=lay.p_ext[self.cell], orientation=self.orientation,
-                           catheter=lay.catheter[self.cell], rho=lay.rho)
+        law = np.stack([lay.A0[self.cell], lay.beta[self.cell], lay.A_c[self.cell],
+                        lay.p_ext[self.cell]])
+        self.static = dict(A0=law[0], beta=law[1], A_c=law[2], p_ext=law[3], law=law,
+                           orientation=self.orientation, catheter=lay.catheter[self.cell],
+                           rho=lay.rho)
         shape = self.cell.shape
         self.g = np.empty((6, *shape)) if g is None else g  # traces A, u, w, v_A, v_u, p
         self.out = np.empty((3, *shape)) if out is None else out  # fluxes F_A, F_u, H
@@ -60,8 +66,7 @@ class _BatchPlan:
         self.compiled = self.condition.kernel is not None
         self.flux_A = self.out[0]
         g = self.g
-        self._traces = EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5], lam=0.0,
-                                 t=0.0, **self.static)
+        self._traces = traces_of(g, self.static, 0.0, 0.0)
 
     def traces(self, lam, t) -> EndTraces:
         """The batch's :class:`EndTraces` (views of ``g``; one object, re-used with ``lam, t``)."""
@@ -88,11 +93,12 @@ class CentralScheme:
     """First-order relaxation central scheme of the paper on a :class:`Layout`.
 
     A step is two compiled calls around the node batches: :func:`kernels.interior_fluxes`
-    (pressure, physical fluxes, the relaxation speed, the area jumps of the faces and the
-    traces of every node batch) and :func:`kernels.advance_cells` (the update in place,
-    with the interior face fluxes computed on the fly and the node fluxes at the vessel
-    ends).  Nothing is allocated per step.  After a step the face arrays ``_FL, _FR``
-    hold the fluxes of the faces at vessel ends only; :meth:`face_fluxes` fills them all.
+    (pressure, physical flux, the relaxation speed, the area jumps across tapered faces,
+    a copy of the state and the traces of every node batch) and
+    :func:`kernels.advance_cells` (the update in place, with the interior face fluxes
+    computed on the fly and the node fluxes at the vessel ends).  Nothing is allocated
+    per step.  After a step the face arrays ``_FL, _FR`` hold the fluxes of the faces at
+    vessel ends only; :meth:`face_fluxes` fills them all.
 
     Parameters
     ----------
@@ -105,33 +111,46 @@ class CentralScheme:
     order = 1
 
     def __init__(self, layout: Layout, cfl: float = 0.9):
-        self.layout = layout
+        lay = self.layout = layout
         self.cfl = float(cfl)
-        n = layout.size
-        self.dx_min = float(layout.dx.min())
-        self.inv_dx = 1.0 / layout.dx
-        self._make_plans(layout)
-        self._fix = self._taper_runs(layout)
-        # work arrays: pressure, physical flux v_u, speed flags, face area jumps, face fluxes,
-        # step-start state, next state
+        n = lay.size
+        self.dx_min = float(lay.dx.min())
+        self.inv_dx = 1.0 / lay.dx
+        self._make_plans(lay)
+        self._stateful = [plan for plan in self.plans if plan.stateful]
+        # static per-cell data, stacked (every kernel argument costs time per call)
+        self._law = np.stack([lay.A0, lay.beta, lay.A_c, lay.p_ext])
+        self._cellpar = np.stack([self.inv_dx, lay.K_R])
+        self._cflag = np.zeros(n, dtype=np.uint8)  # kernels.FIRST | LAST | TAPERED
+        self._cflag[lay.first] |= kernels.FIRST
+        self._cflag[lay.last] |= kernels.LAST
+        self._ends = np.flatnonzero(self._cflag & (kernels.FIRST | kernels.LAST)).astype(np.int64)
+        self._fix = self._taper_runs(lay)
+        faces = np.concatenate([np.arange(a, b) for a, b in self._fix] + [np.zeros(0, int)])
+        self._cflag[faces] |= kernels.TAPERED
+        self._fix_law = np.ascontiguousarray(np.stack(kernels.face_law(
+            lay.A0[faces], lay.A0[faces + 1], lay.beta[faces], lay.beta[faces + 1],
+            lay.A_c[faces], lay.A_c[faces + 1], lay.p_ext[faces], lay.p_ext[faces + 1])))
+        # work arrays: pressure, physical flux v_u, area jumps across the tapered faces j | j+1
         self._p = np.empty(n)
         self._f1 = np.empty(n)
+        self._D = np.empty(n)
         self._speed_ref = np.zeros(1, dtype=np.int64)  # fastest cell of the last speed()
         self._flags = np.zeros(2, dtype=np.int64)  # fastest cell of the last step, any w != 0
         blocks = -(-n // kernels.SPEED_BLOCK)
         self._fast = np.zeros(blocks * kernels.SPEED_BLOCK, dtype=np.uint8)  # scratch
-        self._D = np.empty(n)  # area jump across the face j | j+1
-        self._FL = np.empty((3, n))  # flux through the left face of each cell
-        self._FR = np.empty((3, n))  # flux through the right face of each cell
-        self._old = np.empty((3, n))
-        self._next = np.empty((3, n))
-        self._stateful = [plan for plan in self.plans if plan.stateful]
-        self._is_first = np.zeros(n, dtype=np.bool_)
-        self._is_last = np.zeros(n, dtype=np.bool_)
-        self._is_first[layout.first] = True
-        self._is_last[layout.last] = True
-        self._is_end = self._is_first | self._is_last
-        self._ends = np.flatnonzero(self._is_end).astype(np.int64)
+        # flux through the left / right face of each cell
+        self._faces = np.empty((2, 3, n))
+        self._FL, self._FR = self._faces
+        self._old = np.empty((3, n))  # the step-start state
+        self._next = np.empty((3, n))  # work array of subclasses
+        # the kernels' arguments after the state (and lam, dt), looked up once
+        self._interior_args = (self._law, lay.catheter, lay.rho, self._fix, self._fix_law,
+                               self._flags, self._p, self._f1, self._D, self._fast, self._old,
+                               self._gidx, self._G)
+        self._advance_args = (self._f1, self._D, self._cflag, self._cellpar, self._flags,
+                              self._ends, self._sidx, self._F, self._faces, self._old)
+        self._solve = [plan.fluxes for plan in self.plans]
 
     def _make_plans(self, lay: Layout) -> None:
         """Node batches with their traces and fluxes in two flat buffers, and the index maps."""
@@ -168,11 +187,8 @@ class CentralScheme:
         return np.ascontiguousarray(edges.reshape(-1, 2), dtype=np.int64)
 
     def _interior(self, U):
-        """Pressure, physical fluxes, face area jumps and the traces of all batches; ``lam``."""
-        lay = self.layout
-        return kernels.interior_fluxes(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.catheter,
-                                       lay.rho, self._fix, self._flags, self._p, self._f1,
-                                       self._fast, self._D, self._old, self._gidx, self._G)
+        """Pressure, physical flux, taper area jumps, state copy and batch traces; ``lam``."""
+        return kernels.interior_fluxes(U, *self._interior_args)
 
     def initialise(self, U: np.ndarray) -> None:
         """Hand the traces of the initial state to every node condition (:meth:`NodeCondition.initialise`)."""
@@ -191,11 +207,12 @@ class CentralScheme:
 
         Interior faces get the central flux (17), faces at vessel ends the
         node fluxes (18).  A second-order variant changes only the face values
-        fed to both.
+        fed to both.  (:meth:`step` does not call this: it computes the same
+        fluxes on the fly.)
         """
         FL, FR = self._FL, self._FR
         self._interior(U)
-        kernels.central_fluxes(U, self._f1, self._D, lam, FL, FR)
+        kernels.central_fluxes(U, self._f1, self._D, self._cflag, lam, FL, FR)
         for plan in self.plans:
             kernels.scatter(FL, FR, plan.cell, plan.orientation, *plan.fluxes(lam, t))
         return FL, FR
@@ -206,21 +223,18 @@ class CentralScheme:
         If the new state is not admissible, :class:`SimulationError` is raised
         and ``U`` is left at the last good state.
         """
-        lam = self._interior(U)
+        lam = _interior_fluxes(U, *self._interior_args)
         if not (lam > 0.0 and lam < _INF):
             self._raise_state(U, t, "non-finite state")
         dt = self.cfl * self.dx_min / lam
         if dt > dt_max:
             dt = dt_max
-        for plan in self.plans:
-            plan.fluxes(lam, t)
-        old = self._old
-        if not kernels.advance_cells(U, self._f1, self._D, lam, dt, self.inv_dx, self.layout.K_R,
-                                     self._flags, self._ends, self._is_end, self._is_first,
-                                     self._is_last, self._sidx, self._F, self._FL, self._FR, old):
+        for solve in self._solve:
+            solve(lam, t)
+        if not _advance_cells(U, lam, dt, *self._advance_args):
             bad = U.copy()
             rows = 3 if self._flags[1] else 2  # the w row is untouched if it is zero
-            U[:rows] = old[:rows]
+            U[:rows] = self._old[:rows]
             self._raise_state(bad, t, "")
         for plan in self._stateful:
             plan.condition.advance(plan.traces(lam, t), plan.flux_A, dt)
@@ -243,26 +257,36 @@ class CentralScheme:
 class MUSCLScheme(CentralScheme):
     r"""Second-order relaxation central scheme: MUSCL reconstruction + Heun (SSP-RK2).
 
+    See ``docs/orders.md`` for the measured orders, the CFL range and the
+    choice of limiter.
+
     *Reconstruction* (:func:`vesselnet.kernels.reconstruct`): slopes of
-    ``(p, u)`` limited (minmod or MC) in the characteristic variables
-    ``W+- = u +- p/(rho c)`` of each cell, and of the catheter velocity ``w``;
-    face areas from the face pressures (pressure rather than area keeps rest
-    states exactly at rest across taper and property jumps).  Limiting
-    ``(p, u)`` componentwise instead grows new oscillations at Riemann
-    problems.  The relaxation variables of a face are the physical fluxes of
-    its values, so node conditions receive equilibrium traces.
+    ``(p, u)`` limited in the characteristic variables ``W+- = u +- p/(rho c)``
+    of each cell, and of the catheter velocity ``w``; face areas from the face
+    pressures (pressure rather than area keeps rest states exactly at rest
+    across taper and property jumps).  Limiting ``(p, u)`` componentwise
+    instead grows new oscillations at Riemann problems.  Limiters: ``minmod``,
+    ``mc`` and ``mc-smooth`` -- MC, except where a characteristic variable is
+    smooth over five cells (second differences of one sign, within a factor
+    3), where its central slope is used: TVD limiters clip smooth extrema
+    (pressure peaks) to first order, which costs 2 % (MC) to 9 % (minmod) of a
+    pulse's amplitude over 10 m at 1 mm cells.  The relaxation variables of a
+    face are the physical fluxes of its values, so node conditions receive
+    equilibrium traces.
 
     *Cells next to a node* take the one-sided difference towards the interior
-    (a second-order extrapolation to the vessel end); the node condition is
-    solved with these traces, the ghost state of every end is recovered from
-    its flux, ``q* = q + s (F - f(q)) / lam``, and the end cell's slope is
-    limited so that its trace does not overshoot the ghost
+    (a second-order extrapolation to the vessel end), limited by minmod
+    against the interior neighbour's slope; the node condition is solved with
+    these traces, the ghost state of every end is recovered from its flux,
+    ``q* = q + s (F - f(q)) / lam``, and the end cell's slope is limited so
+    that its trace does not overshoot the ghost
     (:func:`vesselnet.kernels.limit_ends`); then the node is solved again
     with the limited traces.  For smooth flow the ghost equals the trace to
     O(dx^2), so junctions, boundaries and the catheter tip keep second order;
     at a discontinuity next to a node (a Riemann problem at a junction, the
-    insertion of a catheter) the unlimited extrapolation would overshoot.  If
-    the first solve of a batch fails, its end cells fall back to cell-average
+    insertion of a catheter) the extrapolation would overshoot.  At a
+    boundary with supercritical inflow the trace is the cell average.  If the
+    first solve of a batch fails, its end cells fall back to cell-average
     traces (the first-order scheme) for that stage.  Neumann ends skip the
     first solve (their ghost is the trace: the limiting is void).
 
@@ -274,19 +298,21 @@ class MUSCLScheme(CentralScheme):
     mean of the two stages' end fluxes -- the volume the vessel update passes
     through the end.  For an ``advance`` that integrates exactly with the
     flux frozen this is second order; averaging two advances like the vessel
-    states would be first order.
+    states is first order (measured: 1.17 and falling for the capacitor
+    pressure).
 
     Parameters
     ----------
     layout : Layout
     cfl : float
         Courant number; 0.5 (default) is the TVD bound of MUSCL with a
-        forward-Euler stage and therefore of Heun's method (docs/orders.md).
-    limiter : {'minmod', 'mc'}
+        forward-Euler stage and therefore of Heun's method; 0.7 still works,
+        0.9 does not (docs/orders.md).
+    limiter : {'minmod', 'mc', 'mc-smooth'}
     """
 
     order = 2
-    LIMITERS = {"minmod": 0, "mc": 1}
+    LIMITERS = {"minmod": 0, "mc": 1, "mc-smooth": 2}
 
     def __init__(self, layout: Layout, cfl: float = 0.5, limiter: str = "minmod"):
         super().__init__(layout, cfl)
@@ -296,46 +322,95 @@ class MUSCLScheme(CentralScheme):
         self._last = np.zeros(n, dtype=np.bool_)
         self._first[layout.first] = True
         self._last[layout.last] = True
-        # work arrays: cell pressure, slopes (p, u, w), face values, their pressures and
-        # physical fluxes, stage state
+        self._ends = np.ascontiguousarray(np.union1d(layout.first, layout.last), dtype=np.int64)
+        # faces j | j+1 inside a vessel where the tube law changes (taper, property jump)
+        same = ((layout.A0[:-1] == layout.A0[1:]) & (layout.beta[:-1] == layout.beta[1:])
+                & (layout.A_c[:-1] == layout.A_c[1:]) & (layout.p_ext[:-1] == layout.p_ext[1:]))
+        inside = layout.vessel_of_cell[:-1] == layout.vessel_of_cell[1:]
+        flag = np.concatenate([[False], ~same & inside, [False]]).astype(np.int8)
+        self._taper = np.ascontiguousarray(np.flatnonzero(np.diff(flag)).reshape(-1, 2),
+                                           dtype=np.int64)
+        # work arrays: cell pressure and impedance rho c, slopes (p, u, w), face areas (left,
+        # right), interior face fluxes, fluxes of the faces at vessel ends, stage states
         self._pc = np.empty(n)
-        self._S = np.empty((3, n))
-        self._UL = np.empty((3, n))
-        self._UR = np.empty((3, n))
-        self._pL = np.empty(n)
-        self._pR = np.empty(n)
-        self._fL = np.empty((3, n))
-        self._fR = np.empty((3, n))
-        self._stage = np.empty((3, n))
+        self._zc = np.empty(n)
+        self._S = np.zeros((3, n))
+        self._AF = np.empty((2, n))
+        self._W = np.zeros((4, n))  # work space of mc-smooth
+        # cells i whose five cells i-2 .. i+2 lie in one vessel (mc-smooth)
+        v = layout.vessel_of_cell
+        self._inner5 = np.zeros(n, dtype=np.bool_)
+        if n >= 5:
+            self._inner5[2:-2] = (v[:-4] == v[4:])
+        self._Fc = np.empty((3, max(n - 1, 1)))
+        self._FLm = np.zeros((3, n))
+        self._FRm = np.zeros((3, n))
+        self._U1 = np.empty((3, n))
+        self._U2 = np.empty((3, n))
+        # node ends whose slope is limited against a first node solve (Neumann's ghost is its
+        # trace: nothing to limit), and which of them are boundaries
         from .nodes.neumann import Neumann
 
-        self._limit_plans = [p for p in self.plans if not isinstance(p.condition, Neumann)]
+        self._limit_plans, which, boundary = [], [], []
+        q = 0
+        for plan in self.plans:
+            m = plan.cell.size
+            if not isinstance(plan.condition, Neumann):
+                self._limit_plans.append((plan, np.arange(q, q + m)))
+                which.append(np.arange(q, q + m))
+            boundary += [plan.cell.shape[1] == 1] * m
+            q += m
+        self._which = np.ascontiguousarray(np.concatenate(which) if which else np.zeros(0),
+                                           dtype=np.int64)
+        self._boundary = np.array(boundary, dtype=np.bool_)
+
+    def _node_fluxes(self, U, lam, t):
+        """Reconstruct ``U``, limit the end cells, and solve every node batch (flat ``_F``)."""
+        lay = self.layout
+        pc, zc, S, AF = self._pc, self._zc, self._S, self._AF
+        kernels.reconstruct(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho, self._first,
+                            self._last, self._ends, self._inner5, self.limiter, pc, zc, S, AF,
+                            self._W)
+        if self._limit_plans:
+            # a first node solve on the extrapolated traces gives the ghost states
+            kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
+            which = self._which
+            for plan, entries in self._limit_plans:
+                try:
+                    plan.fluxes(lam, t)
+                except SimulationError:  # these traces fail: cell averages instead
+                    kernels.zero_slopes(plan.cell, U, S, AF)
+                    which = np.setdiff1d(which, entries)
+            kernels.limit_ends(self._G, self._F, self._gidx, self._sidx, which, self._boundary,
+                               self._first, self._last, U, pc, zc, lay.A0, lay.beta, lay.A_c,
+                               lay.p_ext, lay.rho, lam, S, AF)
+        kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
+        for plan in self.plans:
+            plan.fluxes(lam, t)
+
+    def _stage(self, U, lam, t, dt, out):
+        """``out = U + dt L(U, t)``; raises :class:`SimulationError` (time ``t``) if not admissible."""
+        self._node_fluxes(U, lam, t)
+        lay = self.layout
+        bad = kernels.muscl_update(U, self._pc, self._S, self._AF, lay.A0, lay.beta, lay.A_c,
+                                   lay.p_ext, lay.rho, lam, self._taper, self._first, self._last,
+                                   self.inv_dx, lay.K_R, dt, self._sidx, self._F, self._Fc,
+                                   self._FLm, self._FRm, out)
+        if bad >= 0:
+            self._raise_state(out, t, "")
 
     def face_fluxes(self, U, lam, t):
+        """Fluxes through the left and right face of every cell, ``(FL, FR)`` (for inspection).
+
+        The step itself does not store the interior faces (:func:`kernels.muscl_update`).
+        """
+        self._node_fluxes(U, lam, t)
         lay = self.layout
-        UL, UR, FL, FR, pc, S = self._UL, self._UR, self._FL, self._FR, self._pc, self._S
-        kernels.reconstruct(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho, self._first,
-                            self._last, self.limiter, pc, S, UL, UR)
-        # limit the end cells' slopes against the ghost states of a first node solve
-        for plan in self._limit_plans:
-            kernels.gather_faces(UL, UR, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
-                                 plan.cell, plan.orientation, plan.g)
-            try:
-                F_A, F_u, H = plan.fluxes(lam, t)
-            except SimulationError:
-                kernels.face_zero_slopes(U, pc, lay.A0, lay.beta, lay.A_c, lay.p_ext, plan.cell,
-                                         S, UL, UR)
-                continue
-            kernels.limit_ends(plan.g, F_A, F_u, H, plan.cell, plan.orientation, self._first,
-                               self._last, U, pc, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
-                               lam, S, UL, UR)
-        kernels.face_fluxes(UL, UR, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho, lam,
-                            self._pL, self._pR, self._fL, self._fR, FL, FR)
-        for plan in self.plans:
-            kernels.gather_faces(UL, UR, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho,
-                                 plan.cell, plan.orientation, plan.g)
-            F_A, F_u, H = plan.fluxes(lam, t)
-            kernels.scatter(FL, FR, plan.cell, plan.orientation, F_A, F_u, H)
+        kernels.scatter_flat(self._sidx, self._F, self._FLm, self._FRm)
+        kernels.muscl_faces(U, self._pc, self._S, self._AF, lay.A0, lay.beta, lay.A_c,
+                            lay.p_ext, lay.rho, lam, self._taper, self._Fc)
+        FL, FR = self._FLm.copy(), self._FRm.copy()
+        kernels.face_arrays(self._Fc, self._first, self._last, FL, FR)
         return FL, FR
 
     def step(self, U, t, dt_max):
@@ -343,26 +418,18 @@ class MUSCLScheme(CentralScheme):
         if not (np.isfinite(lam) and lam > 0.0):
             self._raise_state(U, t, "non-finite state")
         dt = min(self.cfl * self.dx_min / lam, dt_max)
-        lay = self.layout
         stateful = [p for p in self.plans if p.stateful]
         saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in stateful]
+        U1, U2 = self._U1, self._U2
         try:
             # stage 1: predictor U1 = U + dt L(U, t)
-            U1 = self._next
-            FL, FR = self.face_fluxes(U, lam, t)
-            bad = kernels.update(U, FL, FR, self.inv_dx, lay.K_R, dt, U1)
-            if bad >= 0:
-                self._raise_state(U1, t, "")
+            self._stage(U, lam, t, dt, U1)
             F0 = [p.flux_A.copy() for p in stateful]
             for p in stateful:
                 p.condition.advance(p.traces(lam, t), p.flux_A, dt)
             # stage 2: U2 = U1 + dt L(U1, t + dt), then U <- (U + U2) / 2
             lam2 = max(lam, self.speed(U1))
-            U2 = self._stage
-            FL, FR = self.face_fluxes(U1, lam2, t + dt)
-            bad = kernels.update(U1, FL, FR, self.inv_dx, lay.K_R, dt, U2)
-            if bad >= 0:
-                self._raise_state(U2, t, "")
+            self._stage(U1, lam2, t + dt, dt, U2)
             U2 += U
             U2 *= 0.5
             self.check(U2, t)  # reports the last good time

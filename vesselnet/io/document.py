@@ -158,7 +158,7 @@ _SOLVER = {
     "order": Param("integer", "order of the scheme", default=1, minimum=1, maximum=2),
     "cfl": _num("CFL number", default=0.9, minimum=0, exclusive_minimum=True, maximum=1),
     "limiter": Param("choice", "slope limiter (order 2)", default="minmod",
-                     choices=("minmod", "mc")),
+                     choices=("minmod", "mc", "mc-smooth")),
 }
 _SOLVER_ALLOWED = {"order": "1 or 2"}
 
@@ -206,7 +206,7 @@ _DESCRIBE = {
     "vessels": "a non-empty list of vessels",
     "nodes": "a mapping of node names to {type: ..., parameters}",
     "initial": "a mapping {pressure: p, velocity: u}",
-    "solver": "a mapping {order: 1 or 2, cfl: (0, 1], limiter: minmod or mc}",
+    "solver": "a mapping {order: 1 or 2, cfl: (0, 1], limiter: minmod, mc or mc-smooth}",
     "run": "a mapping {t_end: T, save_at: [t, ...], probes: [{vessel, position}, ...], "
            "probe_interval: dt, cycles: n, period: T, until_periodic: {tolerance: e}}",
     "until_periodic": "a mapping {tolerance: e > 0, quantity: p, min_cycles: n >= 2}",

@@ -130,6 +130,14 @@ class EndTraces:
     t: float
 
 
+def traces_of(g, static, lam, t) -> EndTraces:
+    """:class:`EndTraces` of gathered traces ``g`` (rows ``A, u, w, v_A, v_u, p``) and ``static``."""
+    return EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5], A0=static["A0"],
+                     beta=static["beta"], A_c=static["A_c"], p_ext=static["p_ext"],
+                     orientation=static["orientation"], catheter=static["catheter"],
+                     rho=static["rho"], lam=lam, t=t)
+
+
 class NodeCondition:
     """Base class of all node conditions; one instance serves a whole batch.
 
@@ -205,26 +213,29 @@ class NodeCondition:
         """Run the compiled ``kernel`` on gathered traces; raise on failure.
 
         ``g`` has shape ``(6, nodes, ends)`` with rows ``A, u, w, v_A, v_u, p``;
-        ``static`` holds ``A0, beta, A_c, p_ext, orientation, catheter``;
-        ``out`` (shape ``(3, nodes, ends)``, allocated if not given) receives
-        the fluxes, rows ``F_A, F_u, H``.  The kernel is called as
-        ``kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho,
-        lam, out)``, writes every entry of ``out`` and returns ``(bad, code)``
-        with ``bad`` the first failing node (or -1) and ``code`` a key of
-        ``failures``; it must not allocate (the scheme calls it every step).
-        Returns ``out``, which unpacks as ``F_A, F_u, H = ...``.
+        ``static`` holds ``A0, beta, A_c, p_ext, orientation, catheter, rho``
+        and optionally ``law``, those four tube-law arrays stacked (shape
+        ``(4, nodes, ends)``; built here if missing); ``out`` (shape ``(3,
+        nodes, ends)``, allocated if not given) receives the fluxes, rows
+        ``F_A, F_u, H``.  The kernel is called as ``kernel(g, law, orientation,
+        catheter, params, rho, lam, out)`` with ``params = kernel_params(t)``,
+        writes every entry of ``out`` and returns ``(bad, code)`` with ``bad``
+        the first failing node (or -1) and ``code`` a key of ``failures``; it
+        must not allocate (the scheme calls it every step).  Returns ``out``,
+        which unpacks as ``F_A, F_u, H = ...``.
         """
         if out is None:
             out = np.empty((3, *g.shape[1:]))
-        bad, code = type(self).kernel(g, static["A0"], static["beta"], static["A_c"],
-                                      static["p_ext"], static["orientation"], static["catheter"],
+        law = static.get("law")
+        if law is None:
+            law = np.stack([static["A0"], static["beta"], static["A_c"], static["p_ext"]])
+        bad, code = type(self).kernel(g, law, static["orientation"], static["catheter"],
                                       self.kernel_params(t), static["rho"], lam, out)
         if bad >= 0:
-            tr = EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5], lam=lam, t=t,
-                           **static)
             mask = np.zeros(len(self.names), dtype=bool)
             mask[bad] = True
-            self.fail(mask, self.failures.get(code, f"failure code {code}"), tr)
+            self.fail(mask, self.failures.get(code, f"failure code {code}"),
+                      traces_of(g, static, lam, t))
         return out
 
     def fluxes(self, tr: EndTraces) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

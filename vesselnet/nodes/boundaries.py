@@ -47,7 +47,7 @@ from ..kernels import catheter_passthrough, jit
 from ..model import area_from_pressure, pressure
 from ..params import Param
 from ..signals import Constant
-from .base import EndTraces, NodeCondition, register
+from .base import EndTraces, NodeCondition, register, traces_of
 
 __all__ = ["Inflow", "PressureInlet", "Reflection", "Windkessel", "Resistance",
            "riemann_integral", "bernoulli_velocity", "capacitor_advance"]
@@ -116,8 +116,9 @@ def _velocity_closure(s, A, u, vu, Ag, vA, P, rho, lam, mass):
 # --------------------------------------------------------------------------- kernels
 
 @jit
-def inflow_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
+def inflow_kernel(g, law, orientation, catheter, params, rho, lam, out):
     """Prescribed inflow; ``params[:, 0] = Q_in`` (into the network), ``[:, 1]`` = closure (a)."""
+    A0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
     n = g.shape[1]
     F_A = out[0]
     F_u = out[1]
@@ -141,8 +142,9 @@ def inflow_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, l
 
 
 @jit
-def pressure_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
+def pressure_kernel(g, law, orientation, catheter, params, rho, lam, out):
     """Prescribed pressure; ``params[:, 0] = p_in``, ``params[:, 1]`` = closure (a)."""
+    A0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
     n = g.shape[1]
     F_A = out[0]
     F_u = out[1]
@@ -175,8 +177,9 @@ def _reflection_G(x, R, lam, su0, C, A_ref, beta, A_c, rho):
 
 
 @jit
-def reflection_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
+def reflection_kernel(g, law, orientation, catheter, params, rho, lam, out):
     """Reflection coefficient; ``params[:, 0] = R_T``, ``[:, 1] = A(0)``, ``[:, 2] = u(0)``."""
+    beta, A_c = law[1], law[2]
     n = g.shape[1]
     F_A = out[0]
     F_u = out[1]
@@ -246,11 +249,12 @@ def reflection_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rh
 
 
 @jit
-def windkessel_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
+def windkessel_kernel(g, law, orientation, catheter, params, rho, lam, out):
     """``p(A^c) = P + R Q_out``.
 
     ``params[:, 0] = R`` (R1), ``[:, 1] = P`` (P_c or p_out), ``[:, 2]`` = closure (a).
     """
+    A0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
     n = g.shape[1]
     F_A = out[0]
     F_u = out[1]
@@ -341,8 +345,7 @@ class _Boundary(NodeCondition):
 
     def kernel_call(self, g, static, lam, t, out=None):
         if not self._initialised:
-            self.initialise(EndTraces(A=g[0], u=g[1], w=g[2], v_A=g[3], v_u=g[4], p=g[5],
-                                      lam=lam, t=t, **static))
+            self.initialise(traces_of(g, static, lam, t))
         return super().kernel_call(g, static, lam, t, out)
 
 

@@ -86,8 +86,9 @@ def tip_coupling(A_m, u_m, vA_m, vu_m, w_m, A_p, u_p, vA_p, vu_p, A_c, lam):
 
 
 @jit
-def tip_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
+def tip_kernel(g, law, orientation, catheter, params, rho, lam, out):
     """Batched tip fluxes; end 0 catheterised, end 1 free; mirrors ends into the paper's frame."""
+    A_c = law[2]
     n = g.shape[1]
     F_A = out[0]
     F_u = out[1]

@@ -138,12 +138,13 @@ def total_pressure_node(g, orientation, j, m, lam, F_A, F_u):
 
 
 @jit
-def static_junction_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
+def static_junction_kernel(g, law, orientation, catheter, params, rho, lam, out):
     """Solvers S and T for each node of the batch.
 
     ``params[:, 0]`` is 1 for closure (a), 0 for (b); ``params[:, 1]`` is 1 for
     ``pressure: total`` (solver T), 0 for static (solver S).
     """
+    A0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
     n, m = g.shape[1], g.shape[2]
     F_A = out[0]
     F_u = out[1]

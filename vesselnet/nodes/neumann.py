@@ -9,7 +9,7 @@ from .base import NodeCondition, register
 
 
 @jit
-def neumann_kernel(g, A0, beta, A_c, p_ext, orientation, catheter, params, rho, lam, out):
+def neumann_kernel(g, law, orientation, catheter, params, rho, lam, out):
     """Ghost = trace (``sigma = 0``): fluxes ``(v_A, v_u, w^2/2)`` of the trace."""
     for j in range(g.shape[1]):
         for k in range(g.shape[2]):

@@ -1,0 +1,105 @@
+"""Where the time of a first-order step goes: each phase of ``CentralScheme.step`` timed alone.
+
+For each network (default: ADAN56, the Circle of Willis, the paper's suction-w5000) the
+phases of a step are timed in a loop of real steps (10th percentile over ``--steps`` steps, so
+that preemption on a shared machine does not count):
+
+* ``interior``: :func:`vesselnet.kernels.interior_fluxes` -- pressure, physical flux, the
+  relaxation speed (time-step reduction), area jumps across tapered faces, the copy of the
+  state and the traces of every node batch;
+* ``nodes``: every batch's ``fluxes`` (``kernel_params``, i.e. signals, and the compiled
+  kernel), and each batch alone;
+* ``update``: :func:`vesselnet.kernels.advance_cells` -- interior fluxes on the fly, node
+  fluxes at the vessel ends, the update in place and its check;
+* ``lumped state``: ``advance`` of stateful conditions (Windkessel capacitors);
+* ``step``: ``scheme.step`` as a whole, and ``saving``: one snapshot copy of the state.
+
+Usage::
+
+    python bench/profile_step.py [NETWORK.yaml ...] [--steps 3000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+import vesselnet
+from vesselnet import kernels
+from vesselnet.layout import Layout
+from vesselnet.simulation import make_scheme
+
+ROOT = Path(__file__).resolve().parent.parent
+DEFAULT = [ROOT / "networks" / "boileau2015" / "adan56.yaml",
+           ROOT / "networks" / "alastruey2007" / "circle_of_willis.yaml",
+           ROOT / "networks" / "paper" / "suction-w5000.yaml"]
+
+
+def profile(path: Path, steps: int) -> None:
+    net = vesselnet.load_network(path)
+    net.solver.update({"order": 1, "cfl": net.solver.get("cfl", 0.9)
+                       if net.solver.get("order", 1) == 1 else 0.9})
+    lay = Layout(net)
+    sch = make_scheme(lay, net.solver)
+    U = lay.initial_state()
+    sch.initialise(U)
+    t = 0.0
+    for _ in range(50):
+        dt, _ = sch.step(U, t, np.inf)
+        t += dt
+    clock = time.perf_counter_ns
+    names = (["interior", "nodes"] + [f"  {p.condition.type_name} x{p.cell.shape[0]}"
+                                      f" ({p.cell.shape[1]} ends)" for p in sch.plans]
+             + ["update", "lumped state", "step", "saving"])
+    rec = np.zeros((steps, len(names)))
+    nb = len(sch.plans)
+    for it in range(steps):
+        row = rec[it]
+        c0 = clock()
+        lam = sch._interior(U)
+        c1 = clock()
+        row[0] = c1 - c0
+        for k, plan in enumerate(sch.plans):
+            a = clock()
+            plan.fluxes(lam, t)
+            row[2 + k] = clock() - a
+        c2 = clock()
+        row[1] = c2 - c1
+        dt = min(sch.cfl * sch.dx_min / lam, np.inf)
+        kernels.advance_cells(U, lam, dt, *sch._advance_args)
+        c3 = clock()
+        row[2 + nb] = c3 - c2
+        for plan in sch._stateful:
+            plan.condition.advance(plan.traces(lam, t), plan.flux_A, dt)
+        c4 = clock()
+        row[3 + nb] = c4 - c3
+        t += dt
+        a = clock()
+        dt, _ = sch.step(U, t, np.inf)
+        row[4 + nb] = clock() - a
+        t += dt
+        a = clock()
+        U.copy()
+        row[5 + nb] = clock() - a
+    us = np.percentile(rec, 10, axis=0) / 1000
+    step = us[4 + nb]
+    print(f"\n{path.relative_to(ROOT)}: {lay.size} cells, {len(sch.plans)} node batches; "
+          f"step {step:.1f} us = {lay.size / step * 1e6:.3g} cell updates/s")
+    for name, v in zip(names, us):
+        print(f"  {name:34s} {v:8.2f} us  {100 * v / step:5.1f} %")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("networks", nargs="*", type=Path, default=DEFAULT)
+    ap.add_argument("--steps", type=int, default=3000)
+    args = ap.parse_args(argv)
+    for path in args.networks:
+        profile(path.resolve(), args.steps)
+
+
+if __name__ == "__main__":
+    main()
