@@ -9,7 +9,7 @@ Usage::
 
     python bench/order2_study.py [--quick]
 
-``--quick`` skips the finest resolution (about 1 minute instead of 5).
+``--quick`` skips the finest resolution (about 15 s instead of 40 s).
 """
 
 from __future__ import annotations

@@ -590,13 +590,13 @@ def _smooth_char(d0p, d1p, d2p, d3p, d0u, d1u, d2u, d3u, iz, inner, sp, su):
 
 @jit
 def reconstruct(U, A0, beta, A_c, p_ext, rho, first, last, ends, inner5, limiter, pc, zc, S,
-                AF, W):
+                AF):
     """Cell pressures ``pc``, impedances ``zc = rho c``, limited slopes ``S``, face areas ``AF``.
 
     Interior cells: slopes limited (``limiter`` 0 minmod, 1 MC) in
     ``W+- = u +- p/(rho c)`` and ``w``; ``limiter`` 2 (``mc-smooth``) is MC
     except where a variable is smooth over the five cells ``i-2 .. i+2`` of
-    one vessel (:func:`_smooth_slope`): there its central slope, so that
+    one vessel (:func:`_smooth`): there its central slope, so that
     smooth extrema are not clipped.  Cells at a vessel end (``ends``,
     flagged in ``first`` / ``last``): the one-sided difference towards the
     interior, limited by minmod in the same variables against the slope of the
@@ -605,7 +605,7 @@ def reconstruct(U, A0, beta, A_c, p_ext, rho, first, last, ends, inner5, limiter
     then limits it against the node.  One-cell vessels have zero slopes.  A
     pressure slope that would give a face a non-positive area is set to zero.
     ``inner5`` flags the cells ``i`` whose five cells ``i-2 .. i+2`` lie in one
-    vessel (``mc-smooth``); ``W`` is unused work space.
+    vessel (``mc-smooth``).
     """
     n = U.shape[1]
     A = U[0]

@@ -336,7 +336,6 @@ class MUSCLScheme(CentralScheme):
         self._zc = np.empty(n)
         self._S = np.zeros((3, n))
         self._AF = np.empty((2, n))
-        self._W = np.zeros((4, n))  # work space of mc-smooth
         # cells i whose five cells i-2 .. i+2 lie in one vessel (mc-smooth)
         v = layout.vessel_of_cell
         self._inner5 = np.zeros(n, dtype=np.bool_)
@@ -362,6 +361,10 @@ class MUSCLScheme(CentralScheme):
             q += m
         self._which = np.ascontiguousarray(np.concatenate(which) if which else np.zeros(0),
                                            dtype=np.int64)
+        # lumped node state: its step-start copy and the first stage's end fluxes
+        self._lumped = [p for p in self.plans if p.stateful]
+        self._saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in self._lumped]
+        self._F0 = [np.empty_like(p.flux_A) for p in self._lumped]
         self._boundary = np.array(boundary, dtype=np.bool_)
 
     def _node_fluxes(self, U, lam, t):
@@ -369,8 +372,7 @@ class MUSCLScheme(CentralScheme):
         lay = self.layout
         pc, zc, S, AF = self._pc, self._zc, self._S, self._AF
         kernels.reconstruct(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho, self._first,
-                            self._last, self._ends, self._inner5, self.limiter, pc, zc, S, AF,
-                            self._W)
+                            self._last, self._ends, self._inner5, self.limiter, pc, zc, S, AF)
         if self._limit_plans:
             # a first node solve on the extrapolated traces gives the ghost states
             kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
@@ -418,14 +420,16 @@ class MUSCLScheme(CentralScheme):
         if not (np.isfinite(lam) and lam > 0.0):
             self._raise_state(U, t, "non-finite state")
         dt = min(self.cfl * self.dx_min / lam, dt_max)
-        stateful = [p for p in self.plans if p.stateful]
-        saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in stateful]
+        stateful, saved, F0 = self._lumped, self._saved, self._F0
+        for p, old in zip(stateful, saved):
+            for k, v in p.condition.state.items():
+                old[k][...] = v
         U1, U2 = self._U1, self._U2
         try:
             # stage 1: predictor U1 = U + dt L(U, t)
             self._stage(U, lam, t, dt, U1)
-            F0 = [p.flux_A.copy() for p in stateful]
-            for p in stateful:
+            for p, F in zip(stateful, F0):
+                F[...] = p.flux_A
                 p.condition.advance(p.traces(lam, t), p.flux_A, dt)
             # stage 2: U2 = U1 + dt L(U1, t + dt), then U <- (U + U2) / 2
             lam2 = max(lam, self.speed(U1))
@@ -439,7 +443,9 @@ class MUSCLScheme(CentralScheme):
         # lumped node state: from the step start, with the mean end flux of the two stages
         self._restore(stateful, saved)
         for p, F in zip(stateful, F0):
-            p.condition.advance(p.traces(lam2, t + dt), 0.5 * (F + p.flux_A), dt)
+            F += p.flux_A
+            F *= 0.5
+            p.condition.advance(p.traces(lam2, t + dt), F, dt)
         U[...] = U2
         return dt, lam
 
