@@ -410,14 +410,7 @@ def advance_cells(U, lam, dt, f1, D, cflag, cellpar, flags, ends, sidx, F, faces
                               dt * inv_dx[i])
             ok &= np.isfinite(wn) | ((cflag[i] & (FIRST | LAST)) != 0)
             w[i] = wn
-    for q in range(sidx.shape[1]):
-        i = sidx[0, q]
-        b = sidx[1, q]
-        st = sidx[2, q]
-        side = FL if sidx[3, q] > 0 else FR
-        side[0, i] = F[b]
-        side[1, i] = F[b + st]
-        side[2, i] = F[b + 2 * st]
+    scatter_flat(sidx, F, FL, FR)
     for e in range(ends.size):
         i = ends[e]
         if not cflag[i] & FIRST:
