@@ -180,7 +180,8 @@ def random_node(draw, type_name, mild=False):
     cls = vesselnet.node_type(type_name)
     s, cath = draw(st.sampled_from(LAYOUTS[type_name]))
     props = [draw(vessel_props(c)) for c in cath]
-    params = draw_params(draw, cls, (0.1, 1.0) if mild else (0.1, 10.0))
+    # mild: parameter magnitudes well inside what the traces can carry (e.g. |Q_in| << lam A)
+    params = draw_params(draw, cls, (0.01, 0.1) if mild else (0.1, 10.0))
     try:
         cond, row, batch, lay = build(type_name, s, cath, props, params)
     except vesselnet.ConfigError:
