@@ -61,7 +61,9 @@ class _BatchPlan:
         shape = self.cell.shape
         self.g = np.empty((6, *shape)) if g is None else g  # traces A, u, w, v_A, v_u, p
         self.out = np.empty((3, *shape)) if out is None else out  # fluxes F_A, F_u, H
-        assert self.g.shape == (6, *shape) and self.out.shape == (3, *shape)
+        if self.g.shape != (6, *shape) or self.out.shape != (3, *shape):
+            raise ValueError(f"batch buffers of shape {self.g.shape}, {self.out.shape} do not "
+                             f"fit {shape} ends")
         self.stateful = bool(self.condition.state_names)
         self.compiled = self.condition.kernel is not None
         self.flux_A = self.out[0]

@@ -242,6 +242,17 @@ def _write_npz(path, arrays) -> None:
                     raise RuntimeError(f"{key}: wrote {rows} rows of {shape[0]}")
 
 
+def _read_meta(path: Path, fmt: str, version: int, what: str) -> dict:
+    """The JSON metadata at ``path``, checked to be format ``fmt`` of at most ``version``."""
+    meta = json.loads(path.read_text(encoding="utf-8"))
+    if meta.get("format") != fmt:
+        raise ValueError(f"{path}: not a vesselnet {what} (format {meta.get('format')!r})")
+    if int(meta.get("format_version", 0)) > version:
+        raise ValueError(f"{path}: {what} format version {meta['format_version']} is newer "
+                         f"than this vesselnet reads ({version})")
+    return meta
+
+
 def load_saved(directory) -> dict:
     """Read a folder written by :func:`save_result`.
 
@@ -266,13 +277,7 @@ def load_saved(directory) -> dict:
         If the folder is not in this format (or a newer version of it).
     """
     folder = Path(directory)
-    meta = json.loads((folder / JSON).read_text(encoding="utf-8"))
-    if meta.get("format") != FORMAT:
-        raise ValueError(f"{folder / JSON}: not a vesselnet results file "
-                         f"(format {meta.get('format')!r})")
-    if int(meta.get("format_version", 0)) > FORMAT_VERSION:
-        raise ValueError(f"{folder / JSON}: format version {meta['format_version']} is newer "
-                         f"than this vesselnet reads ({FORMAT_VERSION})")
+    meta = _read_meta(folder / JSON, FORMAT, FORMAT_VERSION, "results file")
     with np.load(folder / NPZ, allow_pickle=False) as data:
         out = {
             "meta": meta,
@@ -495,14 +500,7 @@ def load_stream(directory) -> dict:
         If the folder is not a stream folder (or a newer version of it).
     """
     folder = Path(directory)
-    meta = json.loads((folder / STREAM_JSON).read_text(encoding="utf-8"))
-    if meta.get("format") != STREAM_FORMAT:
-        raise ValueError(f"{folder / STREAM_JSON}: not a vesselnet stream folder "
-                         f"(format {meta.get('format')!r})")
-    if int(meta.get("format_version", 0)) > STREAM_VERSION:
-        raise ValueError(f"{folder / STREAM_JSON}: stream format version "
-                         f"{meta['format_version']} is newer than this vesselnet reads "
-                         f"({STREAM_VERSION})")
+    meta = _read_meta(folder / STREAM_JSON, STREAM_FORMAT, STREAM_VERSION, "stream folder")
     files = meta["files"]
     times = np.array(_read_npy(folder / files["times"]))
     states = _read_npy(folder / files["states"])
