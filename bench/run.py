@@ -5,7 +5,9 @@ call (best of ``--repeat``) and of its time-stepping loop (``stats["wall_time"]`
 steps with their saving and probes, without building the layout and the result), cell
 updates per second of the loop, the ratio of that to the yardstick
 (``bench/yardstick.py``: a tight single-vessel loop of the same first-order scheme, on the
-same number of cells, timed alternately with the case in this run), the peak memory of the
+same number of cells, timed alternately with the case in this run; the faster of the
+vectorised C and the numba version), the rate of the same C loop without vectorisation and
+the ratio to it (for reference: the issue's "about 1.6e8" is of that class), the peak memory of the
 run (tracemalloc) and what the hot loop allocates (tracemalloc over ``scheme.step``: the
 transient peak and the net growth after a few thousand steps).  First calls (loading the
 cached kernels, or compiling them on a fresh installation; ``--cold`` compiles from scratch
@@ -140,7 +142,7 @@ def check_yardstick(cells=400, steps=200) -> list[str]:
         dt, _ = scheme.step(U, t, np.inf)
         t += dt
     kinds = []
-    for kind in ("c", "numba"):
+    for kind in ("c", "numba", "c-scalar"):
         out = yardstick.run(cells, steps, kind)
         if out is None:
             continue
@@ -192,19 +194,27 @@ def run_peak_memory(case: Case) -> int:
 
 
 def timed(case: Case, repeat: int):
-    """Best wall and loop times of ``repeat`` simulate calls, alternating with the yardstick."""
+    """Best wall and loop times of ``repeat`` simulate calls, alternating with the yardstick.
+
+    Also the best rate of the scalar (not vectorised) C loop, or NaN without gcc.
+    """
     res = case.run()  # warm: kernels specialised for this network, caches filled
     best = loop = float("inf")
     ybest = None
+    scalar = float("nan")
     for _ in range(repeat):
         t0 = time.perf_counter()
         res = case.run()
         best = min(best, time.perf_counter() - t0)
         loop = min(loop, res.stats["wall_time"])
-        y = yardstick.yardstick(case.cells, seconds=max(0.05, min(best, 0.3)))
+        seconds = max(0.05, min(best, 0.3))
+        y = yardstick.yardstick(case.cells, seconds=seconds)
         if ybest is None or y[0] > ybest[0]:
             ybest = y
-    return best, loop, res, ybest
+        sc = yardstick.measure(case.cells, seconds, "c-scalar", repeat=1)
+        if sc is not None and not sc[0] <= scalar:
+            scalar = sc[0]
+    return best, loop, res, ybest, scalar
 
 
 def main(argv=None):
@@ -229,27 +239,29 @@ def main(argv=None):
 
     head = (f"{'case':18s} {'order':>5s} {'cells':>6s} {'steps':>6s} {'wall s':>8s} "
             f"{'loop s':>8s} {'cell upd/s':>10s} {'yardstick':>10s} {'ratio':>6s} "
-            f"{'peak MB':>8s} {'hot-loop B':>10s} {'grows B':>7s}")
+            f"{'scalar C':>9s} {'ratio':>6s} {'peak MB':>8s} {'hot-loop B':>10s} {'grows B':>7s}")
     print(head)
     rows = []
     for case in cases(args.quick):
-        wall, loop, res, (yrate, ykind, _, _) = timed(case, args.repeat)
+        wall, loop, res, (yrate, ykind, _, _), srate = timed(case, args.repeat)
         steps = res.stats["steps"]
         rate = steps * case.cells / loop
         peak_mb = run_peak_memory(case) / 2**20
         hot, grows = hot_loop_allocation(case)
-        rows.append((case, steps, wall, rate, yrate, hot, grows, loop))
+        rows.append((case, steps, wall, rate, yrate, hot, grows, loop, srate))
         print(f"{case.name:18s} {case.order:5d} {case.cells:6d} {steps:6d} {wall:8.4f} "
-              f"{loop:8.4f} {rate:10.3g} {yrate:10.3g} {rate / yrate:6.2f} {peak_mb:8.1f} "
-              f"{hot:10d} {grows:7d}", flush=True)
+              f"{loop:8.4f} {rate:10.3g} {yrate:10.3g} {rate / yrate:6.2f} {srate:9.3g} "
+              f"{rate / srate:6.2f} {peak_mb:8.1f} {hot:10d} {grows:7d}", flush=True)
     paper = [r for r in rows if r[0].group == "paper"]
     steps = sum(r[1] for r in paper)
     wall = sum(r[2] for r in paper)
     loop = sum(r[7] for r in paper)
     upd = sum(r[1] * r[0].cells for r in paper)
     yrate = min(r[4] for r in paper)
+    srate = min(r[8] for r in paper)
     print(f"{'paper, together':18s} {'':5s} {'':6s} {steps:6d} {wall:8.4f} {loop:8.4f} "
-          f"{upd / loop:10.3g} {yrate:10.3g} {upd / loop / yrate:6.2f}")
+          f"{upd / loop:10.3g} {yrate:10.3g} {upd / loop / yrate:6.2f} {srate:9.3g} "
+          f"{upd / loop / srate:6.2f}")
 
     print()
     adan1 = next(r for r in rows if r[0].name == "ADAN56" and r[0].order == 1)

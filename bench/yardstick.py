@@ -108,14 +108,18 @@ double run(long n, long steps, double *restrict A, double *restrict u, double *r
 """
 
 CFLAGS = ["-O3", "-march=native", "-fno-math-errno", "-ffp-contract=off", "-shared", "-fPIC"]
+#: the same C loop without vectorisation ('c-scalar'): the class of the issue's "tight C loop,
+#: about 1.6e8 cell updates per second" (a reference column, not the yardstick)
+SCALAR_FLAGS = ["-fno-tree-vectorize", "-fno-tree-slp-vectorize"]
 
 
-def _c_library():
+def _c_library(scalar: bool = False):
     """The compiled C yardstick (cached by source and flags), or ``None`` without gcc."""
     gcc = shutil.which("gcc")
     if gcc is None:
         return None
-    key = hashlib.sha256((C_SOURCE + " ".join(CFLAGS)).encode()).hexdigest()[:16]
+    flags = CFLAGS + (SCALAR_FLAGS if scalar else [])
+    key = hashlib.sha256((C_SOURCE + " ".join(flags)).encode()).hexdigest()[:16]
     cache = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "vesselnet-bench"
     lib = cache / f"yardstick-{key}.so"
     if not lib.exists():
@@ -124,7 +128,7 @@ def _c_library():
             src = Path(tmp) / "yardstick.c"
             src.write_text(C_SOURCE)
             out = Path(tmp) / lib.name
-            subprocess.run([gcc, *CFLAGS, str(src), "-o", str(out), "-lm"], check=True)
+            subprocess.run([gcc, *flags, str(src), "-o", str(out), "-lm"], check=True)
             shutil.move(str(out), lib)
     so = ctypes.CDLL(str(lib))
     so.run.restype = ctypes.c_double
@@ -216,8 +220,8 @@ def run(cells: int, steps: int, kind: str = "c"):
     A, u = A.copy(), u.copy()
     work = [np.sqrt(A)] + [np.empty(cells) for _ in range(5)]
     args = (p["A0"], p["beta"], p["p_ext"], p["rho"], p["K_R"], p["dx"], p["cfl"])
-    if kind == "c":
-        so = _c_library()
+    if kind in ("c", "c-scalar"):
+        so = _c_library(scalar=kind == "c-scalar")
         if so is None:
             return None
         ptr = [a.ctypes.data for a in [A, u] + work]
@@ -244,10 +248,10 @@ def network(cells: int, t_end: float):
 
 
 def measure(cells: int, seconds: float = 0.3, kind: str = "c", repeat: int = 3):
-    """Cell updates per second of the ``kind`` ('c' or 'numba') yardstick on ``cells`` cells.
+    """Cell updates per second of the ``kind`` ('c', 'c-scalar' or 'numba') yardstick on ``cells`` cells.
 
     Returns ``(updates_per_second, steps, wall)`` of the best of ``repeat`` runs of about
-    ``seconds`` each; ``None`` if ``kind == 'c'`` and gcc is missing.
+    ``seconds`` each; ``None`` for a C kind if gcc is missing.
     """
     first = run(cells, 10, kind)
     if first is None:
@@ -278,11 +282,14 @@ def main(argv=None):
     ap.add_argument("--cells", type=int, nargs="+", default=[800, 3314, 8933])
     ap.add_argument("--seconds", type=float, default=0.3)
     args = ap.parse_args(argv)
-    print(f"{'cells':>6s} {'C cell upd/s':>13s} {'numba cell upd/s':>17s}")
+    print(f"{'cells':>6s} {'C cell upd/s':>13s} {'numba cell upd/s':>17s} "
+          f"{'scalar C (not vectorised)':>26s}")
     for n in args.cells:
         c = measure(n, args.seconds, "c")
         nb = measure(n, args.seconds, "numba")
-        print(f"{n:6d} {c[0] if c else float('nan'):13.3g} {nb[0]:17.3g}")
+        sc = measure(n, args.seconds, "c-scalar")
+        print(f"{n:6d} {c[0] if c else float('nan'):13.3g} {nb[0]:17.3g} "
+              f"{sc[0] if sc else float('nan'):26.3g}")
 
 
 if __name__ == "__main__":

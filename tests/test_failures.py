@@ -54,17 +54,28 @@ CASES = {
 }
 
 
-def run_failing(name):
+#: where the second-order scheme fails first, if not where the first-order one does: its
+#: reconstruction drains the last cell of ``a`` before the one-cell vessel ``b``
+WHERE_ORDER2 = {"cell-area-negative": "vessel a"}
+
+
+def with_order(doc, order):
+    return doc if order == 1 else {**doc, "solver": {"order": order}}
+
+
+def run_failing(name, order=1):
     doc, t_end, _ = CASES[name]
     with pytest.raises(vesselnet.SimulationError) as info:
-        vesselnet.simulate(vesselnet.load_network(doc), t_end=t_end, save_at=dense(t_end))
+        vesselnet.simulate(vesselnet.load_network(with_order(doc, order)), t_end=t_end,
+                           save_at=dense(t_end))
     return info.value
 
 
+@pytest.mark.parametrize("order", [1, 2])
 @pytest.mark.parametrize("name", CASES)
-def test_failure_raises_clear_error_with_partial_result(name):
-    err = run_failing(name)
-    where = CASES[name][2]
+def test_failure_raises_clear_error_with_partial_result(name, order):
+    err = run_failing(name, order)
+    where = WHERE_ORDER2.get(name, CASES[name][2]) if order == 2 else CASES[name][2]
     msg = str(err)
     assert err.where == where
     assert msg.startswith(where)
@@ -83,17 +94,18 @@ def test_failure_raises_clear_error_with_partial_result(name):
     # the saved snapshots up to the failure are those of an identical run that stops earlier
     if len(res.times) > 2:
         t_mid = res.times[len(res.times) // 2]
-        doc = CASES[name][0]
+        doc = with_order(CASES[name][0], order)
         ok = vesselnet.simulate(vesselnet.load_network(doc), t_end=t_mid,
                                 save_at=[t for t in dense(CASES[name][1]) if t < t_mid])
         np.testing.assert_array_equal(ok.states, res.states[:len(ok.times)])
 
 
+@pytest.mark.parametrize("order", [1, 2])
 @pytest.mark.parametrize("name", CASES)
-def test_failure_time_is_the_last_good_time(name):
+def test_failure_time_is_the_last_good_time(name, order):
     """``SimulationError.time`` is documented as the time of the last good state, which is the
     last time in ``result`` (that state included)."""
-    err = run_failing(name)
+    err = run_failing(name, order)
     assert err.time == err.result.times[-1], (err.time, err.result.times[-3:])
 
 

@@ -112,12 +112,19 @@ def test_fused_stage_equals_face_fluxes_and_update(limiter):
     scheme.initialise(U)
     lam = 1.1 * scheme.speed(U)
     dt = 0.5 * lay.dx.min() / lam
+    assert scheme._reconstruct(U) == scheme.speed(U)  # the speed comes with the reconstruction
     fused = np.empty_like(U)
     scheme._stage(U, lam, 0.0, dt, fused)
     FL, FR = scheme.face_fluxes(U, lam, 0.0)
     plain = np.empty_like(U)
     assert kernels.update(U, FL, FR, scheme.inv_dx, lay.K_R, dt, plain) == -1
     np.testing.assert_array_equal(fused, plain)
+    # Heun's last stage: the mean with the step-start state, fused into the update
+    base = U[:, ::-1].copy()
+    mean = np.empty_like(U)
+    scheme._reconstruct(U)
+    scheme._stage(U, lam, 0.0, dt, mean, base=base)
+    np.testing.assert_array_equal(mean, (plain + base) * 0.5)
 
 
 def test_order_comparison_example_runs(tmp_path):

@@ -336,8 +336,8 @@ def test_volume_balance_second_order_network():
     stage_in = []
     stage = scheme._stage
 
-    def recording(U_, lam, t, dt, out):  # the fluxes of the faces at vessel ends of a stage
-        stage(U_, lam, t, dt, out)
+    def recording(U_, lam, t, dt, out, *args, **kwargs):  # the end-face fluxes of a stage
+        stage(U_, lam, t, dt, out, *args, **kwargs)
         FL, FR = scheme._FLm, scheme._FRm
         inflow = sum(s * (FL[0, i] if s > 0 else FR[0, i]) for i, s in ends)
         stage_in.append(inflow - A_c * abs(U_[2, tip_cell]))

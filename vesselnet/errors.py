@@ -69,6 +69,8 @@ class SimulationError(RuntimeError):
 
     Attributes
     ----------
+    message : str
+        What failed, without the place and time.
     where : str
         ``"vessel NAME"`` or ``"node NAME"``.
     cell : int or None
@@ -80,6 +82,7 @@ class SimulationError(RuntimeError):
     """
 
     def __init__(self, message, *, where, time, cell=None, result=None):
+        self.message = message
         self.where = where
         self.cell = cell
         self.time = time

@@ -33,6 +33,8 @@ def jit(func):
 pressure = jit(model.pressure)
 wave_speed = jit(model.wave_speed)
 area_from_pressure = jit(model.area_from_pressure)
+tube_pressure = jit(model.tube_pressure)
+root_at_pressure = jit(model.root_at_pressure)
 energy_flux = jit(model.energy_flux)
 
 
@@ -155,11 +157,14 @@ def speed(A, u, w, beta, A_c, catheter, rho, ref, fast):
 
 
 @jit
-def _cell(A, u, w, A0, beta, A_c, p_ext, L, T, rho):
-    """Pass-1 quantities of a cell: pressure, ``v_u``, and whether its speed may exceed ``L``."""
-    pi = pressure(A, A0, beta, A_c, p_ext)
-    # the same square root as in the pressure (the compiler computes it once)
-    below = _below(A, u, w, beta, np.sqrt(A + A_c), L, T, rho)
+def _cell(A, u, w, r0, beta, A_c, p_ext, L, T, rho):
+    """Pass-1 quantities of a cell: pressure, ``v_u``, and whether its speed may exceed ``L``.
+
+    ``r0 = sqrt(A0)`` (kept per cell: one square root per cell and step less).
+    """
+    r = np.sqrt(A + A_c)
+    pi = tube_pressure(r, r0, beta, p_ext)
+    below = _below(A, u, w, beta, r, L, T, rho)
     return pi, energy_flux(u, pi, rho), below
 
 
@@ -167,7 +172,7 @@ def _cell(A, u, w, A0, beta, A_c, p_ext, L, T, rho):
 def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, old, gidx, G):
     """Everything of a first-order step that is per cell before the node conditions.
 
-    ``law`` holds the per-cell tube law, rows ``A0, beta, A_c, p_ext`` (one
+    ``law`` holds the per-cell tube law, rows ``sqrt(A0), beta, A_c, p_ext`` (one
     argument: each costs time per call; but the arrays written in the loops
     are separate, else the loops are not vectorised).
     One pass over the cells gives the pressure ``p``, the physical flux ``f1 =
@@ -198,7 +203,7 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
     A = U[0]
     u = U[1]
     w = U[2]
-    A0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
+    r0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
     A_old = old[0]
     u_old = old[1]
     j = flags[0] if flags[0] < n else 0
@@ -210,7 +215,7 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
         a = A[i]
         v = u[i]
         ww = w[i]
-        pi, hi, below = _cell(a, v, ww, A0[i], beta[i], A_c[i], p_ext[i], lam, T, rho)
+        pi, hi, below = _cell(a, v, ww, r0[i], beta[i], A_c[i], p_ext[i], lam, T, rho)
         fast[i] = 0 if below else 1
         moving |= ww != 0.0
         p[i] = pi
@@ -519,10 +524,15 @@ def _char_slopes(dlp, dlu, drp, dru, z, limiter):
 
 
 @jit
-def _face_areas(A, p, sp, A0, beta, A_c, p_ext):
-    """``(A_left, A_right, s_p)`` of a cell; ``s_p = 0`` (both faces ``A``) if a face area is not positive."""
-    aL = area_from_pressure(p - 0.5 * sp, A0, beta, A_c, p_ext)
-    aR = area_from_pressure(p + 0.5 * sp, A0, beta, A_c, p_ext)
+def _face_areas(A, p, sp, r0, beta, A_c, p_ext):
+    """``(A_left, A_right, s_p)`` of a cell; ``s_p = 0`` (both faces ``A``) if a face area is not positive.
+
+    ``r0 = sqrt(A0)``; the areas are :func:`area_from_pressure` of the face pressures.
+    """
+    rL = root_at_pressure(p - 0.5 * sp, r0, beta, p_ext)
+    rR = root_at_pressure(p + 0.5 * sp, r0, beta, p_ext)
+    aL = rL * rL - A_c
+    aR = rR * rR - A_c
     ok = (aL > 0.0) & (aR > 0.0) & (sp != 0.0)
     return (aL if ok else A), (aR if ok else A), (sp if ok else 0.0)
 
@@ -582,9 +592,32 @@ def _smooth_char(d0p, d1p, d2p, d3p, d0u, d1u, d2u, d3u, iz, inner, sp, su):
 
 
 @jit
-def reconstruct(U, A0, beta, A_c, p_ext, rho, first, last, ends, inner5, limiter, pc, zc, S,
-                AF):
+def max_speed(spd):
+    """Maximum of the speeds ``spd[:-1]`` (each ``+0``, positive or NaN), NaN if one is NaN.
+
+    The maximum of the bit patterns as unsigned integers: for non-negative
+    doubles their order, and every NaN (of either sign) lies above ``inf``.
+    Unlike a floating-point maximum with a NaN test, this loop vectorises.
+    The last entry of ``spd`` is scratch (it returns the maximum as a double).
+    """
+    bits = spd.view(np.uint64)
+    n = bits.size - 1
+    m = np.uint64(0)
+    for i in range(n):
+        b = bits[i]
+        m = b if b > m else m
+    bits[n] = m
+    return spd[n]
+
+
+@jit
+def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner5, limiter, pc,
+                zc, S, AF, spd):
     """Cell pressures ``pc``, impedances ``zc = rho c``, limited slopes ``S``, face areas ``AF``.
+
+    Returns the relaxation speed ``max(|u| + c, |w|)`` of ``U`` (paper (20),
+    ``|w|`` where ``catheter``; NaN if a speed is NaN), from the same wave
+    speeds.  ``r0`` is ``sqrt(A0)`` per cell, ``spd`` scratch for the cell speeds (``cells + 1``).
 
     Interior cells: slopes limited (``limiter`` 0 minmod, 1 MC) in
     ``W+- = u +- p/(rho c)`` and ``w``; ``limiter`` 2 (``mc-smooth``) is MC
@@ -609,8 +642,17 @@ def reconstruct(U, A0, beta, A_c, p_ext, rho, first, last, ends, inner5, limiter
     Sw = S[2]
     for i in range(n):
         a = A[i]
-        pc[i] = pressure(a, A0[i], beta[i], A_c[i], p_ext[i])
-        zc[i] = rho * wave_speed(a, beta[i], A_c[i], rho)
+        v = u[i]
+        ww = w[i]
+        b = beta[i]
+        ac = A_c[i]
+        c = wave_speed(a, b, ac, rho)  # its sqrt(a + ac) is the pressure's (computed once)
+        pi = tube_pressure(np.sqrt(a + ac), r0[i], b, p_ext[i])
+        s = abs(v) + c
+        spd[i] = max(s, abs(ww)) if catheter[i] else s
+        pc[i] = pi
+        zc[i] = rho * c
+    lam = max_speed(spd)
     # every cell 1 .. n-2 as if interior (the end cells are redone below)
     lim = 1 if limiter == 2 else limiter
     for i in range(1, n - 1):
@@ -681,10 +723,11 @@ def reconstruct(U, A0, beta, A_c, p_ext, rho, first, last, ends, inner5, limiter
     AL = AF[0]
     AR = AF[1]
     for i in range(n):
-        aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], A0[i], beta[i], A_c[i], p_ext[i])
+        aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r0[i], beta[i], A_c[i], p_ext[i])
         AL[i] = aL
         AR[i] = aR
         Sp[i] = sp
+    return lam
 
 
 @jit
@@ -712,7 +755,7 @@ def gather_faces(U, pc, S, AF, rho, gidx, sidx, G):
 
 
 @jit
-def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, A0, beta, A_c, p_ext,
+def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, r0, beta, A_c, p_ext,
                rho, lam, S, AF):
     """Limit the slope of the end cells ``which`` (entries of ``gidx``) against their ghost states.
 
@@ -728,7 +771,7 @@ def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, A0, be
     next to the node it removes the overshoot the extrapolation would feed
     the node.
 
-    At a boundary (``boundary[q]``: one end per node) with supercritical
+    ``r0`` is ``sqrt(A0)`` per cell.  At a boundary (``boundary[q]``: one end per node) with supercritical
     inflow (``s u >= c``) both characteristics enter the vessel and nothing
     inside it is upwind: the trace is the cell average (zero slopes).
     (Without this, a shock reaching the pressure inlet of the
@@ -754,7 +797,8 @@ def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, A0, be
             ug = G[b + st] + s * (F[bf + sf] - G[b + 4 * st]) / lam
             wt = G[b + 2 * st]
             wg = wt + s * (F[bf + 2 * sf] - 0.5 * wt * wt) / lam
-            pg = pressure(Ag, A0[i], beta[i], A_c[i], p_ext[i]) if Ag + A_c[i] > 0.0 else pc[i]
+            pg = (tube_pressure(np.sqrt(Ag + A_c[i]), r0[i], beta[i], p_ext[i])
+                  if Ag + A_c[i] > 0.0 else pc[i])
             # outer difference per cell width, in the +x direction
             dp = 2.0 * s * (pc[i] - pg)
             du = 2.0 * s * (U[1, i] - ug)
@@ -764,7 +808,7 @@ def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, A0, be
             sp = 0.5 * z * (sP - sM)
             S[1, i] = 0.5 * (sP + sM)
             S[2, i] = _minmod(S[2, i], 2.0 * s * (U[2, i] - wg))
-        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, A0[i], beta[i], A_c[i], p_ext[i])
+        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r0[i], beta[i], A_c[i], p_ext[i])
         AF[0, i] = aL
         AF[1, i] = aR
         S[0, i] = sp
@@ -851,33 +895,60 @@ def scatter_flat(sidx, F, FL, FR):
 
 
 @jit
-def muscl_update(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, first, last, inv_dx, K_R,
-                 dt, sidx, F, Fc, FL, FR, out):
+def muscl_update(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, first, last, ends, inv_dx,
+                 K_R, dt, sidx, F, Fc, FL, FR, average, base, out):
     """One forward-Euler stage ``out = U + dt L(U)`` of the reconstructed scheme.
 
     The node fluxes (flat ``F``) go to the faces at vessel ends (``FL, FR``),
     :func:`muscl_faces` gives the interior faces ``Fc``, then the update (16)
     with friction: the left face of a cell is ``Fc[:, i-1]``, or ``FL[:, i]`` at
     a vessel start; the right face ``Fc[:, i]``, or ``FR[:, i]`` at a vessel
-    end.  Returns the first cell whose new state is not admissible, or -1.
+    end (the cells ``ends``, flagged in ``first`` / ``last``; the cells 0 and
+    ``n - 1`` are among them).  With ``average`` (the last stage of Heun's method) ``out`` receives
+    ``(U + dt L(U) + base) / 2`` instead.  Returns -1 if the new state is
+    admissible, else the first cell of ``out`` that is not, or -2 if only the
+    stage value before averaging is not.
     """
     scatter_flat(sidx, F, FL, FR)
     muscl_faces(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, Fc)
     n = U.shape[1]
     ok = True
-    for i in range(n):
-        fi = first[i]
-        la = last[i]
-        lA = FL[0, i] if fi else Fc[0, i - 1]
-        lu = FL[1, i] if fi else Fc[1, i - 1]
-        lw = FL[2, i] if fi else Fc[2, i - 1]
-        rA = FR[0, i] if la else Fc[0, i]
-        ru = FR[1, i] if la else Fc[1, i]
-        rw = FR[2, i] if la else Fc[2, i]
-        A, uu, ww = _update_cell(U[0, i], U[1, i], U[2, i], lA, lu, lw, rA, ru, rw, inv_dx[i],
-                                 K_R[i], dt)
+    # every cell but the first and last as if interior, in one vectorised loop (the cells
+    # next to a node are redone below with their node fluxes)
+    for i in range(1, n - 1):
+        A, uu, ww = _update_cell(U[0, i], U[1, i], U[2, i], Fc[0, i - 1], Fc[1, i - 1],
+                                 Fc[2, i - 1], Fc[0, i], Fc[1, i], Fc[2, i], inv_dx[i], K_R[i],
+                                 dt)
+        good = _admissible(A, uu, ww)
+        if average:
+            A = (A + base[0, i]) * 0.5
+            uu = (uu + base[1, i]) * 0.5
+            ww = (ww + base[2, i]) * 0.5
+            good &= _admissible(A, uu, ww)
+        ok &= good | first[i] | last[i]
         out[0, i] = A
         out[1, i] = uu
         out[2, i] = ww
+    for e in range(ends.size):
+        i = ends[e]
+        fi = first[i]
+        la = last[i]
+        A, uu, ww = _update_cell(U[0, i], U[1, i], U[2, i],
+                                 FL[0, i] if fi else Fc[0, i - 1],
+                                 FL[1, i] if fi else Fc[1, i - 1],
+                                 FL[2, i] if fi else Fc[2, i - 1],
+                                 FR[0, i] if la else Fc[0, i], FR[1, i] if la else Fc[1, i],
+                                 FR[2, i] if la else Fc[2, i], inv_dx[i], K_R[i], dt)
         ok &= _admissible(A, uu, ww)
-    return -1 if ok else _first_bad(out)
+        if average:
+            A = (A + base[0, i]) * 0.5
+            uu = (uu + base[1, i]) * 0.5
+            ww = (ww + base[2, i]) * 0.5
+            ok &= _admissible(A, uu, ww)
+        out[0, i] = A
+        out[1, i] = uu
+        out[2, i] = ww
+    if ok:
+        return -1
+    bad = _first_bad(out)
+    return bad if bad >= 0 else -2

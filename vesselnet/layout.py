@@ -57,6 +57,7 @@ class Layout:
         self.dx = np.repeat([v.dx for v in vessels], counts)
         self.A0 = np.concatenate([v.reference_area() for v in vessels])
         self.beta = np.concatenate([v.stiffness() for v in vessels])
+        self.sqrt_A0 = np.sqrt(self.A0)  # kept per cell: the kernels' tube law needs it
         self.A_c = np.repeat([v.catheter_area for v in vessels], counts)
         self.p_ext = np.repeat([v.reference_pressure for v in vessels], counts)
         self.catheter = np.repeat([v.catheter is not None for v in vessels], counts)

@@ -27,11 +27,14 @@ cm, g, s, dyne/cm^2); nothing here converts.
 from __future__ import annotations
 
 import numpy as np
+from numba.extending import register_jitable
 
 __all__ = [
     "beta_from_wall",
     "pressure",
+    "tube_pressure",
     "area_from_pressure",
+    "root_at_pressure",
     "wave_speed",
     "energy_flux",
 ]
@@ -73,13 +76,29 @@ def pressure(A, A0, beta, A_c, p_ext):
     p_ext : float or ndarray
         External (reference) pressure [pressure].
     """
-    return p_ext + beta * (np.sqrt(A + A_c) - np.sqrt(A0))
+    return tube_pressure(np.sqrt(A + A_c), np.sqrt(A0), beta, p_ext)
+
+
+@register_jitable  # plain Python here, compiled inline where a kernel calls it
+def tube_pressure(root, root0, beta, p_ext):
+    r"""The tube law in square roots of areas, :math:`p_{ext} + \beta (r - r_0)` [pressure].
+
+    ``root = sqrt(A + A_c)`` and ``root0 = sqrt(A0)`` [length]: :func:`pressure`
+    with the roots given, for kernels that keep ``sqrt(A0)`` per cell.
+    """
+    return p_ext + beta * (root - root0)
 
 
 def area_from_pressure(p, A0, beta, A_c, p_ext):
     """Net area at pressure ``p``: the inverse of :func:`pressure` [length^2]."""
-    root = np.sqrt(A0) + (p - p_ext) / beta
+    root = root_at_pressure(p, np.sqrt(A0), beta, p_ext)
     return root * root - A_c
+
+
+@register_jitable
+def root_at_pressure(p, root0, beta, p_ext):
+    """``sqrt(A + A_c)`` at pressure ``p`` [length], with ``root0 = sqrt(A0)``: the inverse of :func:`tube_pressure`."""
+    return root0 + (p - p_ext) / beta
 
 
 def wave_speed(A, beta, A_c, rho):

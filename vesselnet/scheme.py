@@ -69,6 +69,14 @@ class _BatchPlan:
         self.flux_A = self.out[0]
         g = self.g
         self._traces = traces_of(g, self.static, 0.0, 0.0)
+        # the compiled path after the first call: the kernel itself, its arguments looked up
+        # once (NodeCondition.kernel_call does the first call, with its set-up, and reports
+        # failures)
+        self._called = False
+        self._kernel = type(self.condition).kernel
+        self._kernel_params = self.condition.kernel_params
+        self._args = (g, law, self.orientation, self.static["catheter"])
+        self._rho = lay.rho
 
     def traces(self, lam, t) -> EndTraces:
         """The batch's :class:`EndTraces` (views of ``g``; one object, re-used with ``lam, t``)."""
@@ -83,8 +91,13 @@ class _BatchPlan:
         ``out`` (shape ``(3, nodes, ends)``) unpacks as ``F_A, F_u, H = plan.fluxes(lam, t)``.
         """
         out = self.out
-        if self.compiled:
+        if self._called:
+            bad, _ = self._kernel(*self._args, self._kernel_params(t), self._rho, lam, out)
+            if bad >= 0:  # again through kernel_call, which raises naming the node
+                self.condition.kernel_call(self.g, self.static, lam, t, out)
+        elif self.compiled:
             self.condition.kernel_call(self.g, self.static, lam, t, out)
+            self._called = True
         else:  # user-defined condition in plain Python (allocates; the slower path)
             for row, x in zip(out, self.condition.fluxes(self.traces(lam, t))):
                 np.copyto(row, x)
@@ -121,7 +134,7 @@ class CentralScheme:
         self._make_plans(lay)
         self._stateful = [plan for plan in self.plans if plan.stateful]
         # static per-cell data, stacked (every kernel argument costs time per call)
-        self._law = np.stack([lay.A0, lay.beta, lay.A_c, lay.p_ext])
+        self._law = np.stack([lay.sqrt_A0, lay.beta, lay.A_c, lay.p_ext])
         self._cellpar = np.stack([self.inv_dx, lay.K_R])
         self._cflag = np.zeros(n, dtype=np.uint8)  # kernels.FIRST | LAST | TAPERED
         self._cflag[lay.first] |= kernels.FIRST
@@ -338,6 +351,7 @@ class MUSCLScheme(CentralScheme):
         self._zc = np.empty(n)
         self._S = np.zeros((3, n))
         self._AF = np.empty((2, n))
+        self._spd = np.empty(n + 1)  # cell speeds and their maximum
         # cells i whose five cells i-2 .. i+2 lie in one vessel (mc-smooth)
         v = layout.vessel_of_cell
         self._inner5 = np.zeros(n, dtype=np.bool_)
@@ -369,12 +383,18 @@ class MUSCLScheme(CentralScheme):
         self._F0 = [np.empty_like(p.flux_A) for p in self._lumped]
         self._boundary = np.array(boundary, dtype=np.bool_)
 
+    def _reconstruct(self, U):
+        """Cell pressures, impedances, limited slopes and face areas of ``U``; its speed ``lam``."""
+        lay = self.layout
+        return kernels.reconstruct(U, lay.sqrt_A0, lay.beta, lay.A_c, lay.p_ext, lay.catheter,
+                                   lay.rho, self._first, self._last, self._ends, self._inner5,
+                                   self.limiter, self._pc, self._zc, self._S, self._AF,
+                                   self._spd)
+
     def _node_fluxes(self, U, lam, t):
-        """Reconstruct ``U``, limit the end cells, and solve every node batch (flat ``_F``)."""
+        """Limit the end cells of the reconstructed ``U`` and solve every node batch (flat ``_F``)."""
         lay = self.layout
         pc, zc, S, AF = self._pc, self._zc, self._S, self._AF
-        kernels.reconstruct(U, lay.A0, lay.beta, lay.A_c, lay.p_ext, lay.rho, self._first,
-                            self._last, self._ends, self._inner5, self.limiter, pc, zc, S, AF)
         if self._limit_plans:
             # a first node solve on the extrapolated traces gives the ghost states
             kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
@@ -386,28 +406,41 @@ class MUSCLScheme(CentralScheme):
                     kernels.zero_slopes(plan.cell, U, S, AF)
                     which = np.setdiff1d(which, entries)
             kernels.limit_ends(self._G, self._F, self._gidx, self._sidx, which, self._boundary,
-                               self._first, self._last, U, pc, zc, lay.A0, lay.beta, lay.A_c,
+                               self._first, self._last, U, pc, zc, lay.sqrt_A0, lay.beta, lay.A_c,
                                lay.p_ext, lay.rho, lam, S, AF)
         kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
         for plan in self.plans:
             plan.fluxes(lam, t)
 
-    def _stage(self, U, lam, t, dt, out):
-        """``out = U + dt L(U, t)``; raises :class:`SimulationError` (time ``t``) if not admissible."""
+    def _stage(self, U, lam, t, dt, out, t_good=None, base=None):
+        """``out = U + dt L(U, t)`` of the reconstructed ``U`` (:meth:`_reconstruct`), or its mean with ``base``.
+
+        Raises :class:`SimulationError` (last good time ``t_good``, default
+        ``t``) with the first state that is not admissible.
+        """
+        t_good = t if t_good is None else t_good
         self._node_fluxes(U, lam, t)
+        bad = self._update(U, lam, dt, out, base)
+        if bad == -2:  # only the stage value before the mean with base is bad: report it
+            self._update(U, lam, dt, out, None)
+        if bad != -1:
+            self._raise_state(out, t_good, "")
+
+    def _update(self, U, lam, dt, out, base):
         lay = self.layout
-        bad = kernels.muscl_update(U, self._pc, self._S, self._AF, lay.A0, lay.beta, lay.A_c,
-                                   lay.p_ext, lay.rho, lam, self._taper, self._first, self._last,
-                                   self.inv_dx, lay.K_R, dt, self._sidx, self._F, self._Fc,
-                                   self._FLm, self._FRm, out)
-        if bad >= 0:
-            self._raise_state(out, t, "")
+        return kernels.muscl_update(U, self._pc, self._S, self._AF, lay.A0, lay.beta, lay.A_c,
+                                    lay.p_ext, lay.rho, lam, self._taper, self._first,
+                                    self._last, self._ends, self.inv_dx, lay.K_R, dt, self._sidx,
+                                    self._F,
+                                    self._Fc, self._FLm, self._FRm, base is not None,
+                                    U if base is None else base, out)
 
     def face_fluxes(self, U, lam, t):
         """Fluxes through the left and right face of every cell, ``(FL, FR)`` (for inspection).
 
         The step itself does not store the interior faces (:func:`kernels.muscl_update`).
         """
+        self._reconstruct(U)
         self._node_fluxes(U, lam, t)
         lay = self.layout
         kernels.scatter_flat(self._sidx, self._F, self._FLm, self._FRm)
@@ -418,8 +451,8 @@ class MUSCLScheme(CentralScheme):
         return FL, FR
 
     def step(self, U, t, dt_max):
-        lam = self.speed(U)
-        if not (np.isfinite(lam) and lam > 0.0):
+        lam = self._reconstruct(U)
+        if not (lam > 0.0 and lam < _INF):
             self._raise_state(U, t, "non-finite state")
         dt = min(self.cfl * self.dx_min / lam, dt_max)
         stateful, saved, F0 = self._lumped, self._saved, self._F0
@@ -429,16 +462,19 @@ class MUSCLScheme(CentralScheme):
         U1, U2 = self._U1, self._U2
         try:
             # stage 1: predictor U1 = U + dt L(U, t)
-            self._stage(U, lam, t, dt, U1)
+            self._stage(U, lam, t, dt, U1, t)
             for p, F in zip(stateful, F0):
                 F[...] = p.flux_A
                 p.condition.advance(p.traces(lam, t), p.flux_A, dt)
-            # stage 2: U2 = U1 + dt L(U1, t + dt), then U <- (U + U2) / 2
-            lam2 = max(lam, self.speed(U1))
-            self._stage(U1, lam2, t + dt, dt, U2)
-            U2 += U
-            U2 *= 0.5
-            self.check(U2, t)  # reports the last good time
+            # stage 2: U2 = (U + U1 + dt L(U1, t + dt)) / 2
+            lam2 = max(lam, self._reconstruct(U1))
+            try:
+                self._stage(U1, lam2, t + dt, dt, U2, t, base=U)
+            except SimulationError as err:  # a node of the second stage: time t + dt
+                if err.time == t:
+                    raise
+                raise SimulationError(err.message, where=err.where, time=t,
+                                      cell=err.cell) from err
         except BaseException:
             self._restore(stateful, saved)
             raise

@@ -343,6 +343,7 @@ class Table(Signal):
         self.period = period
         self.file = None if file is None else str(file)
         t0, t1 = float(times[0]), float(times[-1])
+        self._t0 = t0
         self._tol = 1e-12 * max(abs(t0), abs(t1), t1 - t0)
         if period is None:
             self._tt, self._vv = times, values
@@ -365,6 +366,13 @@ class Table(Signal):
         """
         spec = {"file": file} if period is None else {"file": file, "period": period}
         return parse_signal(spec, base_dir=base_dir)
+
+    def __call__(self, t):
+        if type(t) is float and self.period is not None:
+            # the scalar path of every step: the same arithmetic as _evaluate, without arrays
+            t0 = self._t0
+            return float(np.interp(t0 + (t - t0) % self.period, self._tt, self._vv))
+        return super().__call__(t)
 
     def _evaluate(self, t):
         if self.period is None:

@@ -311,6 +311,7 @@ class _Boundary(NodeCondition):
         super().__init__(names, params, ends)
         self._kp = np.zeros((len(self.names), self._columns))
         self._signals = []  # (column, list of Signal) evaluated every step
+        self._signal_time = None  # the time of the signal values in _kp
         self._initialised = False
 
     def _closure_column(self, col):
@@ -324,9 +325,13 @@ class _Boundary(NodeCondition):
             self._signals.append((col, sigs))
 
     def kernel_params(self, t):
-        for col, sigs in self._signals:
-            for i, sg in enumerate(sigs):
-                self._kp[i, col] = sg(t)
+        # signals are functions of time only: the second-order scheme solves a batch twice
+        # per stage at one time, so each time is evaluated once
+        if self._signals and t != self._signal_time:
+            for col, sigs in self._signals:
+                for i, sg in enumerate(sigs):
+                    self._kp[i, col] = sg(t)
+            self._signal_time = t
         return self._kp
 
     def initialise(self, tr: EndTraces) -> None:

@@ -1,0 +1,83 @@
+"""Pieces of the fused time step: the speed maximum, the tube law in roots, signal caching.
+
+These are the parts the speed work of issue 5 added to the step; the step as a whole is
+checked against the pre-optimisation results in ``test_speed_regression.py``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import vesselnet
+from conftest import single_vessel
+from vesselnet import kernels, model
+from vesselnet.layout import Layout
+from vesselnet.signals import CallableSignal
+from vesselnet.simulation import make_scheme
+
+speeds = st.lists(st.one_of(st.just(0.0), st.floats(0.0, 1e300), st.just(np.inf)), min_size=1,
+                  max_size=300)
+
+
+@settings(max_examples=200, deadline=None)
+@given(speeds)
+def test_max_speed_is_the_maximum(values):
+    spd = np.array(values + [0.0])
+    assert kernels.max_speed(spd) == max(values)
+
+
+with np.errstate(invalid="ignore"):
+    DEFAULT_NAN = np.sqrt(-np.ones(1))[0]  # the processor's NaN (sign bit set on x86)
+
+
+@pytest.mark.parametrize("nan", [np.nan, -np.nan, DEFAULT_NAN])
+@pytest.mark.parametrize("where", [0, 57, 199])
+def test_max_speed_propagates_nan_of_either_sign(nan, where):
+    spd = np.linspace(0.0, 1e3, 201)
+    spd[-1] = 0.0  # scratch
+    spd[where] = nan
+    assert np.isnan(kernels.max_speed(spd))
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.floats(1e-4, 10.0), st.floats(1e-3, 10.0), st.floats(1e3, 1e7), st.floats(0.0, 0.5),
+       st.floats(-1e4, 1e4))
+def test_tube_law_in_roots_is_the_tube_law(A, A0, beta, A_c, p_ext):
+    """The kernels' form with ``sqrt(A0)`` kept per cell gives the model's values bit for bit."""
+    p = model.pressure(A, A0, beta, A_c, p_ext)
+    assert kernels.tube_pressure(np.sqrt(A + A_c), np.sqrt(A0), beta, p_ext) == p
+    assert model.tube_pressure(np.sqrt(A + A_c), np.sqrt(A0), beta, p_ext) == p
+    r = kernels.root_at_pressure(p, np.sqrt(A0), beta, p_ext)
+    assert r * r - A_c == model.area_from_pressure(p, A0, beta, A_c, p_ext)
+
+
+def test_second_order_speed_comes_with_the_reconstruction():
+    net = vesselnet.load_network({**single_vessel(cells=50), "solver": {"order": 2}})
+    lay = Layout(net)
+    scheme = make_scheme(lay, net.solver)
+    U = lay.initial_state()
+    U[1] = np.linspace(-300.0, 500.0, lay.size)
+    assert scheme._reconstruct(U) == scheme.speed(U)
+    U[1, 17] = np.nan
+    assert np.isnan(scheme._reconstruct(U)) and np.isnan(scheme.speed(U))
+
+
+def test_boundary_signals_are_evaluated_once_per_time():
+    """A batch solved several times at one time (order 2) evaluates its signals once."""
+    calls = []
+
+    def flow(t):
+        calls.append(t)
+        return 5.0 + t
+
+    doc = single_vessel(cells=10)
+    doc["nodes"]["n0"] = {"type": "inflow", "flow": CallableSignal(flow)}
+    lay = Layout(vesselnet.load_network(doc))
+    inflow = next(b.condition for b in lay.batches if b.condition.type_name == "inflow")
+    calls.clear()
+    for t in (0.0, 0.0, 0.5, 0.5, 0.5, 0.25, 0.0):
+        assert inflow.kernel_params(t)[0, 0] == 5.0 + t
+    assert calls == [0.0, 0.5, 0.25, 0.0]
