@@ -61,8 +61,15 @@ def face_law(A0l, A0r, betal, betar, A_cl, A_cr, p_extl, p_extr):
 @jit
 def law_area_jump(pl, pr, A0, beta, A_c, p_ext):
     """Difference of the areas of the pressures ``pr`` and ``pl`` under one tube law."""
-    return (area_from_pressure(pr, A0, beta, A_c, p_ext)
-            - area_from_pressure(pl, A0, beta, A_c, p_ext))
+    return root_law_area_jump(pl, pr, np.sqrt(A0), beta, A_c, p_ext)
+
+
+@jit
+def root_law_area_jump(pl, pr, r0, beta, A_c, p_ext):
+    """:func:`law_area_jump` with ``r0 = sqrt(A0)`` given (:func:`area_from_pressure` in roots)."""
+    rr = root_at_pressure(pr, r0, beta, p_ext)
+    rl = root_at_pressure(pl, r0, beta, p_ext)
+    return (rr * rr - A_c) - (rl * rl - A_c)
 
 
 @jit
@@ -183,8 +190,8 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
     tube law changes inside a vessel, ``D[j]`` receives the area difference
     the central flux diffuses there, the taper-aware
     :func:`mean_law_area_jump` (with the faces' laws :func:`face_law`
-    precomputed in ``fix_law``, shape ``(4, faces of the runs)``, in run
-    order); elsewhere it is ``A[j+1] - A[j]`` and computed where used
+    precomputed in ``fix_law``, rows ``sqrt(A0), beta, A_c, p_ext`` of the
+    faces of the runs, in run order); elsewhere it is ``A[j+1] - A[j]`` and computed where used
     (:func:`_jump`).  The traces ``(A, u, w, v_A, v_u, p)`` of the
     cells ``gidx[0]`` are gathered into the flat ``G`` at ``gidx[1] + row *
     gidx[2]`` (all node batches at once).
@@ -234,7 +241,7 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
         lo = fix[k, 0]
         for i in range(lo, fix[k, 1]):
             q = m + i - lo
-            D[i] = law_area_jump(p[i], p[i + 1], a0[q], b0[q], c0[q], e0[q])
+            D[i] = root_law_area_jump(p[i], p[i + 1], a0[q], b0[q], c0[q], e0[q])
         m += fix[k, 1] - lo
     for q in range(gidx.shape[1]):
         i = gidx[0, q]
@@ -538,15 +545,29 @@ def _face_areas(A, p, sp, r0, beta, A_c, p_ext):
 
 
 @jit
+def _face_blood(Af, u, p, sp, su, d, rho):
+    """``(u, p, A u, u^2/2 + p/rho)`` of the face on side ``d`` (+-1) of a cell, with area ``Af``."""
+    pf = p + 0.5 * d * sp
+    uf = u + 0.5 * d * su
+    return uf, pf, Af * uf, energy_flux(uf, pf, rho)
+
+
+@jit
+def _face_catheter(w, sw, d):
+    """``(w, w^2/2)`` of the face on side ``d`` (+-1) of a cell."""
+    wf = w + 0.5 * d * sw
+    return wf, 0.5 * wf * wf
+
+
+@jit
 def _face(Af, u, w, p, sp, su, sw, d, rho):
     """Face value on side ``d`` (+-1) with area ``Af`` and its physical fluxes.
 
     Returns ``(u, w, p, A u, u^2/2 + p/rho, w^2/2)`` of the face.
     """
-    pf = p + 0.5 * d * sp
-    uf = u + 0.5 * d * su
-    wf = w + 0.5 * d * sw
-    return uf, wf, pf, Af * uf, energy_flux(uf, pf, rho), 0.5 * wf * wf
+    uf, pf, fA, fu = _face_blood(Af, u, p, sp, su, d, rho)
+    wf, fw = _face_catheter(w, sw, d)
+    return uf, wf, pf, fA, fu, fw
 
 
 #: largest ratio of the second differences in a smooth region (limiter ``mc-smooth``)
@@ -612,12 +633,16 @@ def max_speed(spd):
 
 @jit
 def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner5, limiter, pc,
-                zc, S, AF, spd):
+                zc, S, AF, spd, wflags):
     """Cell pressures ``pc``, impedances ``zc = rho c``, limited slopes ``S``, face areas ``AF``.
 
     Returns the relaxation speed ``max(|u| + c, |w|)`` of ``U`` (paper (20),
     ``|w|`` where ``catheter``; NaN if a speed is NaN), from the same wave
     speeds.  ``r0`` is ``sqrt(A0)`` per cell, ``spd`` scratch for the cell speeds (``cells + 1``).
+
+    ``wflags[0]`` is set to whether any catheter velocity ``w`` is not zero;
+    where all are, the slopes of ``w`` are zero (``wflags[1]`` records that
+    they may not be) and :func:`muscl_faces` skips them: ``w`` stays zero.
 
     Interior cells: slopes limited (``limiter`` 0 minmod, 1 MC) in
     ``W+- = u +- p/(rho c)`` and ``w``; ``limiter`` 2 (``mc-smooth``) is MC
@@ -640,6 +665,7 @@ def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner
     Sp = S[0]
     Su = S[1]
     Sw = S[2]
+    moving = False
     for i in range(n):
         a = A[i]
         v = u[i]
@@ -650,9 +676,11 @@ def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner
         pi = tube_pressure(np.sqrt(a + ac), r0[i], b, p_ext[i])
         s = abs(v) + c
         spd[i] = max(s, abs(ww)) if catheter[i] else s
+        moving |= ww != 0.0
         pc[i] = pi
         zc[i] = rho * c
     lam = max_speed(spd)
+    wflags[0] = moving
     # every cell 1 .. n-2 as if interior (the end cells are redone below)
     lim = 1 if limiter == 2 else limiter
     for i in range(1, n - 1):
@@ -684,10 +712,13 @@ def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner
             sP, sM = _smooth_char(d0p, d1p, d2p, d3p, d0u, d1u, d2u, d3u, iz, f, Sp[i], Su[i])
             Sp[i] = 0.5 * z * (sP - sM)
             Su[i] = 0.5 * (sP + sM)
-    moving = False
-    for i in range(1, n - 1):
-        Sw[i] = limited_slope(w[i] - w[i - 1], w[i + 1] - w[i], lim)
-        moving |= w[i] != 0.0
+    if moving:
+        for i in range(1, n - 1):
+            Sw[i] = limited_slope(w[i] - w[i - 1], w[i + 1] - w[i], lim)
+        wflags[1] = 1
+    elif wflags[1]:
+        Sw[:] = 0.0
+        wflags[1] = 0
     if limiter == 2 and moving:
         for i in range(2, n - 2):
             if inner5[i] and _smooth(w[i] - 2.0 * w[i - 1] + w[i - 2],
@@ -828,14 +859,17 @@ def zero_slopes(cell, U, S, AF):
 
 
 @jit
-def muscl_faces(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, Fc):
+def muscl_faces(U, pc, S, AF, rho, lam, fix, fix_law, wflags, Fc):
     """Central fluxes (17) of the reconstructed faces: ``Fc[:, j]`` between cells ``j, j+1``.
 
     Between the right face of cell ``j`` and the left face of ``j+1``; the faces
     between two vessels get a meaningless value (the node fluxes replace it).
+    Where every ``w`` is zero (``wflags[0] == 0``, from :func:`reconstruct`) the
+    catheter row of ``Fc`` is zero (``wflags[2]`` records that it may not be).
     On the runs ``fix[k, 0] <= j < fix[k, 1]`` where the tube law changes
     inside a vessel the area jump is the taper-aware
-    :func:`mean_law_area_jump` of the two face pressures.
+    :func:`mean_law_area_jump` of the two face pressures (the faces' laws
+    precomputed in ``fix_law`` as for :func:`interior_fluxes`).
     """
     h = 0.5 * lam
     u = U[1]
@@ -848,15 +882,29 @@ def muscl_faces(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, Fc):
     FA = Fc[0]
     Fu = Fc[1]
     Fw = Fc[2]
-    for j in range(U.shape[1] - 1):
+    m = U.shape[1] - 1
+    for j in range(m):
         i = j + 1
         Al = AR[j]
         Ar = AL[i]
-        ul, wl, pl, fAl, ful, fwl = _face(Al, u[j], w[j], pc[j], Sp[j], Su[j], Sw[j], 1.0, rho)
-        ur, wr, pr, fAr, fur, fwr = _face(Ar, u[i], w[i], pc[i], Sp[i], Su[i], Sw[i], -1.0, rho)
+        ul, pl, fAl, ful = _face_blood(Al, u[j], pc[j], Sp[j], Su[j], 1.0, rho)
+        ur, pr, fAr, fur = _face_blood(Ar, u[i], pc[i], Sp[i], Su[i], -1.0, rho)
         FA[j] = central_flux(fAl, fAr, Ar - Al, h)
         Fu[j] = central_flux(ful, fur, ur - ul, h)
-        Fw[j] = central_flux(fwl, fwr, wr - wl, h)
+    if wflags[0]:
+        for j in range(m):
+            wl, fwl = _face_catheter(w[j], Sw[j], 1.0)
+            wr, fwr = _face_catheter(w[j + 1], Sw[j + 1], -1.0)
+            Fw[j] = central_flux(fwl, fwr, wr - wl, h)
+        wflags[2] = 1
+    elif wflags[2]:
+        Fw[:] = 0.0
+        wflags[2] = 0
+    a0 = fix_law[0]
+    b0 = fix_law[1]
+    c0 = fix_law[2]
+    e0 = fix_law[3]
+    q = 0
     for k in range(fix.shape[0]):
         for j in range(fix[k, 0], fix[k, 1]):
             i = j + 1
@@ -864,9 +912,9 @@ def muscl_faces(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, Fc):
             pr = pc[i] - 0.5 * S[0, i]
             fAl = AF[1, j] * (u[j] + 0.5 * S[1, j])
             fAr = AF[0, i] * (u[i] - 0.5 * S[1, i])
-            Fc[0, j] = central_flux(fAl, fAr, mean_law_area_jump(pl, pr, A0[j], A0[i], beta[j],
-                                                                 beta[i], A_c[j], A_c[i],
-                                                                 p_ext[j], p_ext[i]), h)
+            FA[j] = central_flux(fAl, fAr, root_law_area_jump(pl, pr, a0[q], b0[q], c0[q], e0[q]),
+                                 h)
+            q += 1
 
 
 @jit
@@ -895,8 +943,8 @@ def scatter_flat(sidx, F, FL, FR):
 
 
 @jit
-def muscl_update(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, first, last, ends, inv_dx,
-                 K_R, dt, sidx, F, Fc, FL, FR, average, base, out):
+def muscl_update(U, pc, S, AF, rho, lam, fix, fix_law, wflags, first, last, ends, inv_dx, K_R, dt,
+                 sidx, F, Fc, FL, FR, average, base, out):
     """One forward-Euler stage ``out = U + dt L(U)`` of the reconstructed scheme.
 
     The node fluxes (flat ``F``) go to the faces at vessel ends (``FL, FR``),
@@ -910,7 +958,7 @@ def muscl_update(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, first, last,
     stage value before averaging is not.
     """
     scatter_flat(sidx, F, FL, FR)
-    muscl_faces(U, pc, S, AF, A0, beta, A_c, p_ext, rho, lam, fix, Fc)
+    muscl_faces(U, pc, S, AF, rho, lam, fix, fix_law, wflags, Fc)
     n = U.shape[1]
     ok = True
     # every cell but the first and last as if interior, in one vectorised loop (the cells

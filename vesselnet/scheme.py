@@ -143,9 +143,11 @@ class CentralScheme:
         self._fix = self._taper_runs(lay)
         faces = np.concatenate([np.arange(a, b) for a, b in self._fix] + [np.zeros(0, int)])
         self._cflag[faces] |= kernels.TAPERED
+        # the tube law of those faces, rows sqrt(A0), beta, A_c, p_ext
         self._fix_law = np.ascontiguousarray(np.stack(kernels.face_law(
             lay.A0[faces], lay.A0[faces + 1], lay.beta[faces], lay.beta[faces + 1],
             lay.A_c[faces], lay.A_c[faces + 1], lay.p_ext[faces], lay.p_ext[faces + 1])))
+        self._fix_law[0] = np.sqrt(self._fix_law[0])
         # work arrays: pressure, physical flux v_u, area jumps across the tapered faces j | j+1
         self._p = np.empty(n)
         self._f1 = np.empty(n)
@@ -337,14 +339,6 @@ class MUSCLScheme(CentralScheme):
         self._last = np.zeros(n, dtype=np.bool_)
         self._first[layout.first] = True
         self._last[layout.last] = True
-        self._ends = np.ascontiguousarray(np.union1d(layout.first, layout.last), dtype=np.int64)
-        # faces j | j+1 inside a vessel where the tube law changes (taper, property jump)
-        same = ((layout.A0[:-1] == layout.A0[1:]) & (layout.beta[:-1] == layout.beta[1:])
-                & (layout.A_c[:-1] == layout.A_c[1:]) & (layout.p_ext[:-1] == layout.p_ext[1:]))
-        inside = layout.vessel_of_cell[:-1] == layout.vessel_of_cell[1:]
-        flag = np.concatenate([[False], ~same & inside, [False]]).astype(np.int8)
-        self._taper = np.ascontiguousarray(np.flatnonzero(np.diff(flag)).reshape(-1, 2),
-                                           dtype=np.int64)
         # work arrays: cell pressure and impedance rho c, slopes (p, u, w), face areas (left,
         # right), interior face fluxes, fluxes of the faces at vessel ends, stage states
         self._pc = np.empty(n)
@@ -352,6 +346,8 @@ class MUSCLScheme(CentralScheme):
         self._S = np.zeros((3, n))
         self._AF = np.empty((2, n))
         self._spd = np.empty(n + 1)  # cell speeds and their maximum
+        # any w != 0; the w slopes, the w face fluxes may be non-zero (kernels.reconstruct)
+        self._wflags = np.ones(3, dtype=np.int64)
         # cells i whose five cells i-2 .. i+2 lie in one vessel (mc-smooth)
         v = layout.vessel_of_cell
         self._inner5 = np.zeros(n, dtype=np.bool_)
@@ -389,7 +385,7 @@ class MUSCLScheme(CentralScheme):
         return kernels.reconstruct(U, lay.sqrt_A0, lay.beta, lay.A_c, lay.p_ext, lay.catheter,
                                    lay.rho, self._first, self._last, self._ends, self._inner5,
                                    self.limiter, self._pc, self._zc, self._S, self._AF,
-                                   self._spd)
+                                   self._spd, self._wflags)
 
     def _node_fluxes(self, U, lam, t):
         """Limit the end cells of the reconstructed ``U`` and solve every node batch (flat ``_F``)."""
@@ -428,11 +424,10 @@ class MUSCLScheme(CentralScheme):
 
     def _update(self, U, lam, dt, out, base):
         lay = self.layout
-        return kernels.muscl_update(U, self._pc, self._S, self._AF, lay.A0, lay.beta, lay.A_c,
-                                    lay.p_ext, lay.rho, lam, self._taper, self._first,
-                                    self._last, self._ends, self.inv_dx, lay.K_R, dt, self._sidx,
-                                    self._F,
-                                    self._Fc, self._FLm, self._FRm, base is not None,
+        return kernels.muscl_update(U, self._pc, self._S, self._AF, lay.rho, lam, self._fix,
+                                    self._fix_law, self._wflags, self._first, self._last,
+                                    self._ends, self.inv_dx, lay.K_R, dt, self._sidx,
+                                    self._F, self._Fc, self._FLm, self._FRm, base is not None,
                                     U if base is None else base, out)
 
     def face_fluxes(self, U, lam, t):
@@ -444,8 +439,8 @@ class MUSCLScheme(CentralScheme):
         self._node_fluxes(U, lam, t)
         lay = self.layout
         kernels.scatter_flat(self._sidx, self._F, self._FLm, self._FRm)
-        kernels.muscl_faces(U, self._pc, self._S, self._AF, lay.A0, lay.beta, lay.A_c,
-                            lay.p_ext, lay.rho, lam, self._taper, self._Fc)
+        kernels.muscl_faces(U, self._pc, self._S, self._AF, lay.rho, lam, self._fix,
+                            self._fix_law, self._wflags, self._Fc)
         FL, FR = self._FLm.copy(), self._FRm.copy()
         kernels.face_arrays(self._Fc, self._first, self._last, FL, FR)
         return FL, FR

@@ -227,25 +227,35 @@ def load_reference(case: str, reference=None) -> Reference:
 
 # --------------------------------------------------------------------------- running
 
-def network_mapping(case: str, order: int = 2, cfl: float | None = None) -> dict:
-    """The shipped network of ``case`` with ``solver: {order, cfl}`` set (nothing else changed)."""
+def network_mapping(case: str, order: int = 2, cfl: float | None = None,
+                    limiter: str | None = None, refine: int = 1) -> dict:
+    """The shipped network of ``case`` with ``solver: {order, cfl, limiter}`` set (nothing else
+    changed).  ``limiter`` only at order 2 (default: the solver's, minmod).  ``refine`` > 1
+    multiplies every vessel's cells (a self-convergence diagnostic, :func:`run_case`)."""
     mapping = _mapping(case)
+    if int(refine) != 1:
+        mapping["vessels"] = [dict(v, cells=int(v["cells"]) * int(refine))
+                              for v in mapping["vessels"]]
     solver = dict(mapping.get("solver") or {})
     solver["order"] = int(order)
     if cfl is not None:
         solver["cfl"] = float(cfl)
     elif order != 1:
         solver["cfl"] = 0.5
+    if limiter is not None and order != 1:
+        solver["limiter"] = str(limiter)
     mapping["solver"] = solver
     return mapping
 
 
-def build_network(case: str, order: int = 2, cfl: float | None = None):
+def build_network(case: str, order: int = 2, cfl: float | None = None,
+                  limiter: str | None = None, refine: int = 1):
     """:class:`vesselnet.Network` of ``case`` (inlet tables from ``networks/openbf``)."""
     from ..io.document import load_document
     from ..network import Network
 
-    doc = load_document(network_mapping(case, order, cfl), base_dir=networks_dir())
+    doc = load_document(network_mapping(case, order, cfl, limiter, refine),
+                        base_dir=networks_dir())
     return Network.from_document(doc)
 
 
@@ -266,6 +276,7 @@ class CaseRun:
     vessels: tuple
     data: dict
     stats: dict = field(default_factory=dict)
+    limiter: str = ""
 
     def save(self, path) -> Path:
         """Write to an ``.npz`` file (``load`` reads it back)."""
@@ -276,7 +287,8 @@ class CaseRun:
             for q in QUANTITIES:
                 arrays[f"{v}/{q}"] = self.data[v][q]
         meta = {"case": self.case, "order": self.order, "cfl": self.cfl, "cycles": self.cycles,
-                "period": self.period, "vessels": list(self.vessels), "stats": self.stats}
+                "period": self.period, "vessels": list(self.vessels), "stats": self.stats,
+                "limiter": self.limiter}
         np.savez_compressed(path, meta=np.array(json.dumps(meta)), **arrays)
         return path
 
@@ -286,11 +298,13 @@ class CaseRun:
             meta = json.loads(str(z["meta"]))
             data = {v: {q: z[f"{v}/{q}"] for q in QUANTITIES} for v in meta["vessels"]}
             return cls(meta["case"], meta["order"], meta["cfl"], meta["cycles"], meta["period"],
-                       z["phase"], tuple(meta["vessels"]), data, meta["stats"])
+                       z["phase"], tuple(meta["vessels"]), data, meta["stats"],
+                       meta.get("limiter", ""))
 
 
-def run_case(case: str, order: int = 2, *, cfl: float | None = None, cycles: int | None = None,
-             reference=None, ref: Reference | None = None, progress: bool = False) -> CaseRun:
+def run_case(case: str, order: int = 2, *, cfl: float | None = None, limiter: str | None = None,
+             cycles: int | None = None, refine: int = 1, reference=None,
+             ref: Reference | None = None, progress: bool = False) -> CaseRun:
     """Run ``case`` for openBF's number of cycles and sample it at openBF's rows and stations.
 
     Parameters
@@ -301,9 +315,16 @@ def run_case(case: str, order: int = 2, *, cfl: float | None = None, cycles: int
         ``solver.order``.
     cfl : float, optional
         Courant number; default the network's at order 1, 0.5 at order 2.
+    limiter : str, optional
+        ``solver.limiter`` at order 2 (``minmod``, ``mc``, ``mc-smooth``); default the
+        solver's (minmod).  Ignored at order 1.
     cycles : int, optional
         Cycles to run; default as many as openBF ran (a shorter run is
         sampled in its own last cycle at the reference phases).
+    refine : int
+        Diagnostic: run on ``refine`` times openBF's cells (self-convergence).  The stations
+        are then the centres of openBF's station cells, interpolated linearly between the
+        two nearest fine cells (the fine cell itself for odd ``refine``).
     reference, ref
         The reference-data folder, or the :class:`Reference` already read.
     progress : bool
@@ -312,7 +333,7 @@ def run_case(case: str, order: int = 2, *, cfl: float | None = None, cycles: int
     from ..simulation import simulate
 
     ref = ref if ref is not None else load_reference(case, reference)
-    net = build_network(case, order, cfl)
+    net = build_network(case, order, cfl, limiter, refine)
     cycles = int(cycles) if cycles is not None else ref.cycles
     T = ref.period
     start = (cycles - 1) * T
@@ -324,14 +345,29 @@ def run_case(case: str, order: int = 2, *, cfl: float | None = None, cycles: int
     if not np.allclose(saved[rows], times, rtol=0.0, atol=1e-9 * t_end):
         raise RuntimeError("saved times do not match the requested sample times")
     data = {}
+    k = int(refine)
     for v in net.vessels:
-        cells = stations(v.cells)
-        data[v.name] = {q: np.asarray(res.field(v.name, name))[rows][:, cells]
-                        for q, name in QUANTITIES.items()}
+        if k == 1:
+            cells = stations(v.cells)
+            data[v.name] = {q: np.asarray(res.field(v.name, name))[rows][:, cells]
+                            for q, name in QUANTITIES.items()}
+            continue
+        # openBF's station cell c covers fine cells k c .. k c + k - 1; its centre is
+        # fine position k c + (k - 1)/2
+        pos = np.array([k * c + 0.5 * (k - 1) for c in stations(v.cells // k)])
+        lo = np.floor(pos).astype(int)
+        hi = np.minimum(lo + 1, v.cells - 1)
+        w = pos - lo
+        data[v.name] = {}
+        for q, name in QUANTITIES.items():
+            f = np.asarray(res.field(v.name, name))[rows]
+            data[v.name][q] = (1 - w) * f[:, lo] + w * f[:, hi]
     stats = {k: (float(x) if isinstance(x, (int, float, np.floating, np.integer)) else x)
              for k, x in res.stats.items() if isinstance(x, (int, float, np.floating, np.integer))}
+    used = str(net.solver.get("limiter", "minmod")) if order != 1 else ""
     return CaseRun(case, int(order), float(net.solver.get("cfl", 0.9)), cycles, T,
-                   np.asarray(ref.phase, float), tuple(v.name for v in net.vessels), data, stats)
+                   np.asarray(ref.phase, float), tuple(v.name for v in net.vessels), data, stats,
+                   used)
 
 
 # --------------------------------------------------------------------------- errors
