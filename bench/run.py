@@ -211,7 +211,7 @@ def timed(case: Case, repeat: int):
         y = yardstick.yardstick(case.cells, seconds=seconds)
         if ybest is None or y[0] > ybest[0]:
             ybest = y
-        sc = yardstick.measure(case.cells, seconds, "c-scalar", repeat=1)
+        sc = yardstick.measure(case.cells, seconds, "c-scalar", repeat=2)
         if sc is not None and not sc[0] <= scalar:
             scalar = sc[0]
     return best, loop, res, ybest, scalar

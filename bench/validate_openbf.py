@@ -9,11 +9,19 @@ tables between the markers of ``docs/validation.md`` and the figures
 ``<cache>/<case>_o<order>.npz``; ``--reuse`` takes cached runs instead of
 running again (to re-render the report).
 
+Order 2 runs with :data:`vesselnet.validation.openbf.ORDER2` (minmod, cfl 0.5), the
+validated setting.  ``--limiter``/``--cfl``/``--refine`` run a variant instead (a study: cached
+under its own name, printed, never written to the docs); ``--self-convergence K`` also runs
+each case on K times openBF's cells and prints the distance of the run from that refined run
+and the refined run's distance from openBF (``docs/validation.md``, findings 1-2).
+
 Usage::
 
     python bench/validate_openbf.py                     # everything (ADAN56: minutes)
     python bench/validate_openbf.py --cases single-artery bifurcation --orders 2
     python bench/validate_openbf.py --reuse             # re-render from the cache
+    python bench/validate_openbf.py --cases single-artery --orders 2 --limiter mc-smooth --cfl 0.7
+    python bench/validate_openbf.py --cases single-artery --self-convergence 4
 
 The reference data are found as ``$VESSELNET_REFERENCE_DATA`` or
 ``../shared/reference-data`` beside the repository.
@@ -39,23 +47,59 @@ BEGIN, END = "<!-- BEGIN GENERATED: bench/validate_openbf.py -->", \
     "<!-- END GENERATED: bench/validate_openbf.py -->"
 
 
-def run_all(cases, orders, cache: Path, reuse: bool, progress: bool):
-    runs, refs = {}, {}
+def cache_name(case, order, limiter=None, cfl=None, refine=1):
+    """``<case>_o<order>`` for the validated setting, with ``_<limiter>_cfl<cfl>_x<refine>``
+    for a variant."""
+    name = f"{case}_o{order}"
+    if order != 1 and limiter is not None:
+        name += f"_{limiter}"
+    if cfl is not None:
+        name += f"_cfl{cfl:g}"
+    if refine != 1:
+        name += f"_x{refine}"
+    return name + ".npz"
+
+
+def run_all(cases, orders, cache: Path, reuse: bool, progress: bool, *, limiter=None, cfl=None,
+            refine=1, refs=None):
+    runs, refs = {}, dict(refs or {})
     for case in cases:
-        refs[case] = vo.load_reference(case)
+        if case not in refs:
+            refs[case] = vo.load_reference(case)
         for order in orders:
-            path = cache / f"{case}_o{order}.npz"
+            path = cache / cache_name(case, order, limiter, cfl, refine)
             if reuse and path.exists():
                 runs[case, order] = vo.CaseRun.load(path)
                 print(f"{case:14s} order {order}: cached ({path})", flush=True)
                 continue
             t0 = time.perf_counter()
-            run = vo.run_case(case, order, ref=refs[case], progress=progress)
+            run = vo.run_case(case, order, cfl=cfl, limiter=limiter, refine=refine,
+                              ref=refs[case], progress=progress)
             run.save(path)
             runs[case, order] = run
             print(f"{case:14s} order {order}: {run.cycles} cycles, {run.stats.get('steps', 0):.0f} "
                   f"steps, {time.perf_counter() - t0:.1f} s", flush=True)
     return runs, refs
+
+
+def _worst(case, errs):
+    metric = "p_max_pulse" if case in vo.PULSE_CASES else "p_max"
+    values = [getattr(e, metric) for e in errs]
+    return 100 * max(values), 100 * sorted(values)[len(values) // 2]
+
+
+def self_convergence(runs, fine, refs):
+    """Print, per case and order: run vs openBF, run vs refined run, refined run vs openBF."""
+    print("\n| case | order | metric | coarse vs openBF: worst (median) [%] | coarse vs fine | "
+          "fine vs openBF |\n|---|---|---|---|---|---|")
+    for (case, order), run in runs.items():
+        ref, f = refs[case], fine[case, order]
+        metric = "max|Δp|/pulse" if case in vo.PULSE_CASES else "E_P^max"
+        cells = [_worst(case, vo.compare(run, ref)),
+                 _worst(case, vo.compare(run, vo.as_reference(f, ref))),
+                 _worst(case, vo.compare(f, ref))]
+        print(f"| {case} | {order} | {metric} | "
+              + " | ".join(f"{w:.3f} ({m:.3f})" for w, m in cells) + " |")
 
 
 def write_doc(text: str):
@@ -75,9 +119,20 @@ def main(argv=None) -> int:
     ap.add_argument("--reuse", action="store_true", help="use cached runs where present")
     ap.add_argument("--no-doc", action="store_true", help="print only; do not write the docs")
     ap.add_argument("--progress", action="store_true")
+    ap.add_argument("--limiter", choices=("minmod", "mc", "mc-smooth"),
+                    help="study: order-2 limiter instead of ORDER2's (implies --no-doc)")
+    ap.add_argument("--cfl", type=float,
+                    help="study: Courant number instead of the validated one (implies --no-doc)")
+    ap.add_argument("--refine", type=int, default=1,
+                    help="study: run on this many times openBF's cells (implies --no-doc)")
+    ap.add_argument("--self-convergence", type=int, metavar="K", default=0,
+                    help="also run on K times the cells and print the self-convergence table")
     args = ap.parse_args(argv)
+    variant = args.limiter is not None or args.cfl is not None or args.refine != 1
+    args.no_doc |= variant
 
-    runs, refs = run_all(args.cases, args.orders, args.cache, args.reuse, args.progress)
+    runs, refs = run_all(args.cases, args.orders, args.cache, args.reuse, args.progress,
+                         limiter=args.limiter, cfl=args.cfl, refine=args.refine)
     summaries, errors = [], {}
     for case in args.cases:
         errors[case] = {}
@@ -87,6 +142,13 @@ def main(argv=None) -> int:
             summaries.append(vo.summarise(runs[case, order], errs))
     text = vo.markdown_report(summaries, errors)
     print(vo.markdown_summary(summaries))
+    if args.self_convergence > 1:
+        fine, _ = run_all(args.cases, args.orders, args.cache, args.reuse, args.progress,
+                          limiter=args.limiter, cfl=args.cfl,
+                          refine=args.refine * args.self_convergence, refs=refs)
+        self_convergence(runs, fine, refs)
+    if variant:
+        return 0
     (args.cache / "summary.json").write_text(
         json.dumps([vo.summary_dict(s) for s in summaries], indent=1), encoding="utf-8")
     if args.no_doc:

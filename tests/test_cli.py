@@ -183,3 +183,18 @@ def test_python_m_vesselnet_with_pipes(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.count("\n") == 2 and "insertion-rc010" in proc.stdout
     assert (tmp_path / "o" / "results.json").exists()
+
+
+def test_check_summarises_the_run_settings(tmp_path, capsys):
+    doc = yaml.safe_load((PAPER / "suction-w5000.yaml").read_text())
+    doc["run"] = {"cycles": 3, "period": 0.002, "probe_interval": 1e-4,
+                  "until_periodic": {"tolerance": 1e-3},
+                  "save_at": [0.004 + k * 1e-5 for k in range(50)],
+                  "probes": [{"vessel": "distal", "position": 2.5}]}
+    path = tmp_path / "run.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    assert main(["check", str(path)]) == 0
+    run = [line for line in capsys.readouterr().out.splitlines() if line.startswith("run:")]
+    assert run == ["run: t_end 0.006, cycles 3, period 0.002, probe_interval 0.0001, "
+                   "until_periodic (tolerance 0.001, quantity p, min_cycles 2), "
+                   "save_at 50 times in [0.004, 0.00449], 1 probe"]

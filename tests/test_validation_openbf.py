@@ -66,6 +66,8 @@ def test_short_run_equals_stored_reference(case, short_runs):
     run = short_runs[case]
     assert list(run.vessels) == meta[case]["vessels"]
     assert run.cfl == meta[case]["cfl"] and run.order == meta[case]["order"]
+    # stored before the limiter was recorded: those runs used the solver's default, minmod
+    assert run.limiter == meta[case].get("limiter", "minmod")
     np.testing.assert_allclose(run.phase, arrays[f"{case}/phase"], rtol=0, atol=1e-12)
     for v in run.vessels:
         P, Q = arrays[f"{case}/{v}/P"], arrays[f"{case}/{v}/Q"]
@@ -148,15 +150,37 @@ def test_report_and_targets():
     assert not vo.summarise(run, vo.compare(run, ref)).passed
     text = vo.markdown_report([s], {"single-artery": {2: errs}})
     assert "| single-artery | 2 (0.5) | 12 | 1 |" in text and "### single-artery" in text
+    run.limiter = "minmod"
+    text = vo.markdown_summary([vo.summarise(run, errs)])
+    assert "| single-artery | 2 (0.5, minmod) | 12 | 1 |" in text
+
+
+def test_order2_setting_is_the_validated_one():
+    """Order 2 runs with ORDER2 (minmod, cfl 0.5) unless asked otherwise; order 1 keeps the
+    network's Courant number and sets no limiter; refine multiplies the cells only."""
+    assert vo.ORDER2 == {"cfl": 0.5, "limiter": "minmod"}
+    m2 = vo.network_mapping("single-artery", 2)
+    assert m2["solver"] == {"order": 2, "cfl": 0.5, "limiter": "minmod"}
+    m = vo.network_mapping("single-artery", 2, 0.7, "mc-smooth", refine=3)
+    assert m["solver"] == {"order": 2, "cfl": 0.7, "limiter": "mc-smooth"}
+    assert m["vessels"][0]["cells"] == 3 * m2["vessels"][0]["cells"]
+    assert {k: v for k, v in m["vessels"][0].items() if k != "cells"} == \
+        {k: v for k, v in m2["vessels"][0].items() if k != "cells"}
+    assert vo.network_mapping("single-artery", 1, limiter="mc")["solver"] == {"order": 1,
+                                                                               "cfl": 0.9}
 
 
 def test_case_run_round_trip(tmp_path):
     phase = np.linspace(0, 1, 4)
     data = {"a": {q: np.arange(20.0).reshape(4, 5) for q in vo.QUANTITIES}}
     run = vo.CaseRun("bifurcation", 1, 0.9, 13, 1.1, phase, ("a",), data, {"steps": 3.0})
+    run.limiter = "mc"
     back = vo.CaseRun.load(run.save(tmp_path / "r.npz"))
     assert back.case == "bifurcation" and back.vessels == ("a",) and back.stats == {"steps": 3.0}
+    assert back.limiter == "mc"
     np.testing.assert_array_equal(back.data["a"]["P"], data["a"]["P"])
+    ref = vo.Reference("bifurcation", Path("."), 13, 1.1, phase + 12 * 1.1, ("a",), data)
+    assert vo.compare(back, vo.as_reference(back, ref))[0].p_max == 0.0
 
 
 @needs_ref

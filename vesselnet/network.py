@@ -193,8 +193,9 @@ class Network:
             f"{len(self.nodes)} nodes, {self.cells} cells",
             "node types: " + ", ".join(f"{k} x{n}" for k, n in sorted(types.items())),
             f"catheterised vessels: {', '.join(cath) if cath else 'none'}",
-            f"solver: order {self.solver['order']}, cfl {self.solver['cfl']}",
-            f"run: t_end {self.run.get('t_end')}, save_at {list(self.run.get('save_at', []))}",
+            "solver: " + ", ".join(f"{k} {v}" for k, v in self.solver.items()
+                                   if k != "limiter" or self.solver.get("order") == 2),
+            "run: " + _run_summary(self.run),
         ]
         return "\n".join(lines)
 
@@ -266,3 +267,23 @@ def load_network(path_or_mapping: str | Path | Mapping) -> Network:
     from .io.document import load_document
 
     return Network.from_document(load_document(path_or_mapping))
+
+
+def _run_summary(run: dict) -> str:
+    """One line of the ``run`` settings; a long ``save_at`` list as its count and range."""
+    parts = [f"t_end {run.get('t_end')}"]
+    for key in ("cycles", "period", "probe_interval"):
+        if run.get(key) is not None:
+            parts.append(f"{key} {run[key]}")
+    if run.get("until_periodic") is not None:
+        up = run["until_periodic"]
+        parts.append("until_periodic (" + ", ".join(f"{k} {v}" for k, v in up.items()) + ")")
+    save = [float(t) for t in run.get("save_at", [])]
+    if len(save) > 6:
+        parts.append(f"save_at {len(save)} times in [{min(save):.9g}, {max(save):.9g}]")
+    else:
+        parts.append(f"save_at {save}")
+    probes = run.get("probes", [])
+    if probes:
+        parts.append(f"{len(probes)} probe{'s' if len(probes) != 1 else ''}")
+    return ", ".join(parts)

@@ -13,9 +13,14 @@ What is compared
   "Converged after N iterations" is N + 1 cycles; the shipped networks'
   ``t_end``).
 * **Scheme.**  ``solver.order`` 1 or 2; the Courant number is the network's
-  (openBF's ``Ccfl = 0.9``) at order 1 and the second-order scheme's TVD
-  bound 0.5 at order 2 unless ``cfl`` is given.  Nothing else of the network
-  is changed: its parameters are openBF's.
+  (openBF's ``Ccfl = 0.9``) at order 1.  At order 2 the setting is
+  :data:`ORDER2` (Courant number 0.5, the TVD bound of the forward-Euler
+  stage, and the minmod limiter) unless ``cfl`` / ``limiter`` are given.  The
+  limiter and the Courant number change the mid-vessel pressure by at most
+  0.01 % of the reference in the small cases (vesselnet's order 2 is
+  mesh-converged there, see ``docs/validation.md``), so the choice is the
+  solver's default, not a fitted one.  Nothing else of the network is
+  changed: its parameters are openBF's.
 * **Sampling and phase.**  openBF writes row ``k`` of a ``.last`` file at the
   first step with ``t >= (N-1) T + k T/99``, so its rows are irregular.  Each
   row's phase is ``tau = t - (N-1) T`` and vesselnet's state is saved at
@@ -84,11 +89,11 @@ import numpy as np
 from ..convert.openbf import converged_cycles
 
 __all__ = [
-    "CASES", "PULSE_CASES", "BOILEAU_SITES", "TARGETS", "QUANTITIES", "MID",
+    "CASES", "PULSE_CASES", "BOILEAU_SITES", "TARGETS", "QUANTITIES", "MID", "ORDER2",
     "reference_dir", "networks_dir", "Reference", "load_reference", "stations",
     "network_mapping", "build_network", "CaseRun", "run_case", "Errors", "boileau_errors",
     "compare", "Summary", "summarise", "markdown_report", "markdown_summary",
-    "markdown_vessels", "markdown_compact", "tube_law_residual", "plot_sites",
+    "markdown_vessels", "markdown_compact", "tube_law_residual", "plot_sites", "as_reference",
 ]
 
 #: The openBF cases, in the order of the report.
@@ -109,6 +114,13 @@ QUANTITIES = {"P": "p", "Q": "Q", "A": "A", "u": "u"}
 
 #: Index of the mid-vessel station (openBF's column 4) among :func:`stations`.
 MID = 2
+
+#: The second-order setting of the validation: the solver's defaults (MUSCL + Heun, minmod,
+#: Courant number 0.5 = the TVD bound of a forward-Euler MUSCL stage).  Chosen before comparing
+#: and kept after the study of ``docs/validation.md`` (findings 1-2): MC, mc-smooth and
+#: cfl 0.7 give the same single-artery, bifurcation, conjunction and aspirator errors to
+#: <= 0.02 percentage points, and mc-smooth moves the ADAN56 median from 0.57 to 0.59 %.
+ORDER2 = {"cfl": 0.5, "limiter": "minmod"}
 
 #: Targets of issue 6: case -> [(metric, statistic over vessels, bound)].
 TARGETS = {
@@ -230,8 +242,9 @@ def load_reference(case: str, reference=None) -> Reference:
 def network_mapping(case: str, order: int = 2, cfl: float | None = None,
                     limiter: str | None = None, refine: int = 1) -> dict:
     """The shipped network of ``case`` with ``solver: {order, cfl, limiter}`` set (nothing else
-    changed).  ``limiter`` only at order 2 (default: the solver's, minmod).  ``refine`` > 1
-    multiplies every vessel's cells (a self-convergence diagnostic, :func:`run_case`)."""
+    changed).  At order 2, ``cfl`` and ``limiter`` default to :data:`ORDER2`; at order 1 the
+    network's Courant number is kept and ``limiter`` is ignored.  ``refine`` > 1 multiplies
+    every vessel's cells (a self-convergence diagnostic, :func:`run_case`)."""
     mapping = _mapping(case)
     if int(refine) != 1:
         mapping["vessels"] = [dict(v, cells=int(v["cells"]) * int(refine))
@@ -241,9 +254,9 @@ def network_mapping(case: str, order: int = 2, cfl: float | None = None,
     if cfl is not None:
         solver["cfl"] = float(cfl)
     elif order != 1:
-        solver["cfl"] = 0.5
-    if limiter is not None and order != 1:
-        solver["limiter"] = str(limiter)
+        solver["cfl"] = float(ORDER2["cfl"])
+    if order != 1:
+        solver["limiter"] = str(limiter if limiter is not None else ORDER2["limiter"])
     mapping["solver"] = solver
     return mapping
 
@@ -314,10 +327,10 @@ def run_case(case: str, order: int = 2, *, cfl: float | None = None, limiter: st
     order : int
         ``solver.order``.
     cfl : float, optional
-        Courant number; default the network's at order 1, 0.5 at order 2.
+        Courant number; default the network's at order 1, ``ORDER2["cfl"]`` (0.5) at order 2.
     limiter : str, optional
-        ``solver.limiter`` at order 2 (``minmod``, ``mc``, ``mc-smooth``); default the
-        solver's (minmod).  Ignored at order 1.
+        ``solver.limiter`` at order 2 (``minmod``, ``mc``, ``mc-smooth``); default
+        ``ORDER2["limiter"]`` (minmod).  Ignored at order 1.
     cycles : int, optional
         Cycles to run; default as many as openBF ran (a shorter run is
         sampled in its own last cycle at the reference phases).
@@ -445,6 +458,18 @@ def compare(run: CaseRun, ref: Reference, station: int = MID, *,
     return out
 
 
+def as_reference(run: CaseRun, ref: Reference) -> Reference:
+    """A vesselnet run in the place of openBF's data (same rows), for :func:`compare`.
+
+    Self-convergence: ``compare(coarse, as_reference(fine, ref))`` is the distance of a run
+    from a refined one (``run_case(..., refine=k)``) in the same metrics.
+    """
+    if len(run.phase) != len(ref.phase) or not np.allclose(run.phase, ref.phase, atol=1e-12):
+        raise ValueError("the run is not sampled at the reference rows")
+    return Reference(ref.case, ref.folder, run.cycles, run.period, ref.times, ref.vessels,
+                     run.data)
+
+
 def _shifted(phase, x, T, shift):
     keep = phase < T  # the last row (phase >= T) repeats the first phase
     tau, y = phase[keep], x[keep]
@@ -475,6 +500,7 @@ class Summary:
     steps: int
     targets: list
     passed: bool
+    limiter: str = ""
 
 
 def _stat(values, how):
@@ -501,7 +527,8 @@ def summarise(run: CaseRun, errors: list[Errors]) -> Summary:
         q_max_median=float(np.median(qm)), q_max_worst=float(qm.max()),
         q_rms_median=float(np.median([e.q_rms for e in errors])),
         wall_time=float(run.stats.get("wall_time", float("nan"))),
-        steps=int(run.stats.get("steps", 0)), targets=targets, passed=bool(ok))
+        steps=int(run.stats.get("steps", 0)), targets=targets, passed=bool(ok),
+        limiter=getattr(run, "limiter", "") or "")
 
 
 def summary_dict(s: Summary) -> dict:
@@ -520,7 +547,7 @@ def _spc(x, digits=2):
 
 def markdown_summary(summaries: list[Summary]) -> str:
     """The per-case table (one row per case and order)."""
-    head = ("| case | order (cfl) | cycles | vessels | E_P^max median / worst [%] | worst vessel "
+    head = ("| case | order (cfl, limiter) | cycles | vessels | E_P^max median / worst [%] | worst vessel "
             "| E_P^rms median [%] | max\\|Δp\\|/pulse worst [%] | E_Q^max median / worst [%] "
             "| E_Q^rms median [%] | target | met | run time [s] |\n"
             "|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -529,7 +556,8 @@ def markdown_summary(summaries: list[Summary]) -> str:
         tgt = "; ".join(f"{t['statistic']} {t['metric']} ≤ {_pc(t['bound'], 1)} % "
                         f"({_pc(t['value'])} %)" for t in s.targets)
         rows.append(
-            f"| {s.case} | {s.order} ({s.cfl:g}) | {s.cycles} | {s.vessels} | "
+            f"| {s.case} | {s.order} ({s.cfl:g}{', ' + s.limiter if s.limiter else ''}) | "
+            f"{s.cycles} | {s.vessels} | "
             f"{_pc(s.p_max_median)} / {_pc(s.p_max_worst)} | {s.p_max_worst_vessel} | "
             f"{_pc(s.p_rms_median, 3)} | {_pc(s.p_max_pulse_worst)} | "
             f"{_pc(s.q_max_median)} / {_pc(s.q_max_worst)} | {_pc(s.q_rms_median, 3)} | {tgt} | "

@@ -27,7 +27,7 @@ def main() -> int:
     arrays, meta = {}, {}
     for case, order, cycles in RUNS:
         run = vo.run_case(case, order, cycles=cycles)
-        meta[case] = {"order": order, "cycles": cycles, "cfl": run.cfl,
+        meta[case] = {"order": order, "cycles": cycles, "cfl": run.cfl, "limiter": run.limiter,
                       "vessels": list(run.vessels), "steps": run.stats.get("steps")}
         arrays[f"{case}/phase"] = run.phase
         for v in run.vessels:
