@@ -46,10 +46,15 @@ DEFAULT = [ROOT / "networks" / "boileau2015" / "adan56.yaml",
            ROOT / "networks" / "paper" / "suction-w5000.yaml"]
 
 
-def profile(path: Path, steps: int) -> None:
+def warm_scheme(path: Path, order: int):
+    """``(layout, scheme, state, t)`` of the network at ``order`` after 50 steps.
+
+    The network's Courant number where its order is ``order``, else the scheme's default.
+    """
     net = vesselnet.load_network(path)
-    net.solver.update({"order": 1, "cfl": net.solver.get("cfl", 0.9)
-                       if net.solver.get("order", 1) == 1 else 0.9})
+    if net.solver.get("order", 1) != order:
+        net.solver.pop("cfl", None)
+    net.solver["order"] = order
     lay = Layout(net)
     sch = make_scheme(lay, net.solver)
     U = lay.initial_state()
@@ -58,6 +63,11 @@ def profile(path: Path, steps: int) -> None:
     for _ in range(50):
         dt, _ = sch.step(U, t, np.inf)
         t += dt
+    return lay, sch, U, t
+
+
+def profile(path: Path, steps: int) -> None:
+    lay, sch, U, t = warm_scheme(path, 1)
     clock = time.perf_counter_ns
     names = (["interior", "nodes"] + [f"  {p.condition.type_name} x{p.cell.shape[0]}"
                                       f" ({p.cell.shape[1]} ends)" for p in sch.plans]
@@ -101,17 +111,7 @@ def profile(path: Path, steps: int) -> None:
 
 
 def profile_order2(path: Path, steps: int) -> None:
-    net = vesselnet.load_network(path)
-    net.solver.update({"order": 2})
-    net.solver.pop("cfl", None)
-    lay = Layout(net)
-    sch = make_scheme(lay, net.solver)
-    U = lay.initial_state()
-    sch.initialise(U)
-    t = 0.0
-    for _ in range(50):
-        dt, _ = sch.step(U, t, np.inf)
-        t += dt
+    lay, sch, U, t = warm_scheme(path, 2)
     clock = time.perf_counter_ns
     names = ["stage 1: reconstruct", "stage 1: nodes", "stage 1: faces + update",
              "lumped state", "stage 2: reconstruct", "stage 2: nodes",
