@@ -13,7 +13,7 @@ Order 2 runs with :data:`vesselnet.validation.openbf.ORDER2` (minmod, cfl 0.5), 
 validated setting.  ``--limiter``/``--cfl``/``--refine`` run a variant instead (a study: cached
 under its own name, printed, never written to the docs); ``--self-convergence K`` also runs
 each case on K times openBF's cells and prints the distance of the run from that refined run
-and the refined run's distance from openBF (``docs/validation.md``, findings 1-2).
+and the refined run's distance from openBF (``docs/validation.md``, findings 1-2; printed only).
 
 Usage::
 
@@ -34,6 +34,8 @@ import json
 import sys
 import time
 from pathlib import Path
+
+import numpy as np
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent
@@ -85,7 +87,7 @@ def run_all(cases, orders, cache: Path, reuse: bool, progress: bool, *, limiter=
 def _worst(case, errs):
     metric = "p_max_pulse" if case in vo.PULSE_CASES else "p_max"
     values = [getattr(e, metric) for e in errs]
-    return 100 * max(values), 100 * sorted(values)[len(values) // 2]
+    return 100 * max(values), 100 * float(np.median(values))
 
 
 def self_convergence(runs, fine, refs):
@@ -94,7 +96,7 @@ def self_convergence(runs, fine, refs):
           "fine vs openBF |\n|---|---|---|---|---|---|")
     for (case, order), run in runs.items():
         ref, f = refs[case], fine[case, order]
-        metric = "max|Δp|/pulse" if case in vo.PULSE_CASES else "E_P^max"
+        metric = "max\\|Δp\\|/pulse" if case in vo.PULSE_CASES else "E_P^max"
         cells = [_worst(case, vo.compare(run, ref)),
                  _worst(case, vo.compare(run, vo.as_reference(f, ref))),
                  _worst(case, vo.compare(f, ref))]
@@ -126,10 +128,11 @@ def main(argv=None) -> int:
     ap.add_argument("--refine", type=int, default=1,
                     help="study: run on this many times openBF's cells (implies --no-doc)")
     ap.add_argument("--self-convergence", type=int, metavar="K", default=0,
-                    help="also run on K times the cells and print the self-convergence table")
+                    help="also run on K times the cells and print the self-convergence table "
+                         "(implies --no-doc)")
     args = ap.parse_args(argv)
     variant = args.limiter is not None or args.cfl is not None or args.refine != 1
-    args.no_doc |= variant
+    args.no_doc |= variant or args.self_convergence > 1
 
     runs, refs = run_all(args.cases, args.orders, args.cache, args.reuse, args.progress,
                          limiter=args.limiter, cfl=args.cfl, refine=args.refine)

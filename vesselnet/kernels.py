@@ -904,17 +904,19 @@ def muscl_faces(U, pc, S, AF, rho, lam, fix, fix_law, wflags, Fc):
     b0 = fix_law[1]
     c0 = fix_law[2]
     e0 = fix_law[3]
-    q = 0
+    m = 0
     for k in range(fix.shape[0]):
-        for j in range(fix[k, 0], fix[k, 1]):
+        lo = fix[k, 0]
+        for j in range(lo, fix[k, 1]):
+            q = m + j - lo
             i = j + 1
-            pl = pc[j] + 0.5 * S[0, j]
-            pr = pc[i] - 0.5 * S[0, i]
-            fAl = AF[1, j] * (u[j] + 0.5 * S[1, j])
-            fAr = AF[0, i] * (u[i] - 0.5 * S[1, i])
+            pl = pc[j] + 0.5 * Sp[j]
+            pr = pc[i] - 0.5 * Sp[i]
+            fAl = AR[j] * (u[j] + 0.5 * Su[j])
+            fAr = AL[i] * (u[i] - 0.5 * Su[i])
             FA[j] = central_flux(fAl, fAr, root_law_area_jump(pl, pr, a0[q], b0[q], c0[q], e0[q]),
                                  h)
-            q += 1
+        m += fix[k, 1] - lo
 
 
 @jit

@@ -16,10 +16,10 @@ What is compared
   (openBF's ``Ccfl = 0.9``) at order 1.  At order 2 the setting is
   :data:`ORDER2` (Courant number 0.5, the TVD bound of the forward-Euler
   stage, and the minmod limiter) unless ``cfl`` / ``limiter`` are given.  The
-  limiter and the Courant number change the mid-vessel pressure by at most
-  0.01 % of the reference in the small cases (vesselnet's order 2 is
-  mesh-converged there, see ``docs/validation.md``), so the choice is the
-  solver's default, not a fitted one.  Nothing else of the network is
+  limiter (minmod, MC, mc-smooth) and the Courant number (0.5, 0.7) change
+  the mid-vessel errors by at most 0.02 percentage points (vesselnet's order 2
+  is mesh-converged at openBF's cells, ``docs/validation.md`` finding 2), so
+  the choice is the solver's default, not a fitted one.  Nothing else of the network is
   changed: its parameters are openBF's.
 * **Sampling and phase.**  openBF writes row ``k`` of a ``.last`` file at the
   first step with ``t >= (N-1) T + k T/99``, so its rows are irregular.  Each
