@@ -14,6 +14,12 @@ Contents
 * ``make_traces``: an :class:`~vesselnet.nodes.EndTraces` from arrays of states;
 * ``VolumeBalance``: manual stepping of :class:`~vesselnet.scheme.CentralScheme` with the
   volume budget accumulated from the boundary face fluxes and the catheter removal.
+
+Property tests (hypothesis) run *derandomised* by default (profile ``reproducible``): every
+run on every machine draws the same examples, so a red CI run is a regression, not the luck of
+the draw.  ``python -m pytest --hypothesis-profile=explore`` draws new random examples (500 for the
+tests that do not set their own count) to look for new counterexamples; add any it finds as
+an ``@example``.
 """
 
 from __future__ import annotations
@@ -23,6 +29,11 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from hypothesis import settings
+
+settings.register_profile("reproducible", derandomize=True)
+settings.register_profile("explore", derandomize=False, max_examples=500)
+settings.load_profile("reproducible")
 
 ROOT = Path(__file__).resolve().parent.parent
 TESTS = Path(__file__).resolve().parent

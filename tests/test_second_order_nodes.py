@@ -33,7 +33,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import vesselnet
@@ -219,6 +219,10 @@ def reconstructed_node(draw):
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(reconstructed_node())
+# the first solve on the extrapolated traces fails (no real Bernoulli ghost velocity): the
+# fallback to cell averages must give a valid second solve
+@example(("inflow", [{"radius": 0.30078125, "young": 1500000.0}], [1],
+          [[2767.0, 0.0, 0.0, 27.0, -2.0, 1.0]], 0.046875))
 def test_node_conditions_hold_for_reconstructed_traces(node):
     kind, props, orientation, coeffs, t = node
     net = node_network(kind, props, orientation)
@@ -238,7 +242,11 @@ def test_node_conditions_hold_for_reconstructed_traces(node):
     fluxes = plan.fluxes
 
     def recording(lam, t_):
-        out = fluxes(lam, t_)
+        try:
+            out = fluxes(lam, t_)
+        except vesselnet.SimulationError:  # the first solve may fail: cell averages then
+            calls.append(None)
+            raise
         calls.append((plan.g.copy(), [np.array(x, dtype=float).copy() for x in out], lam, t_))
         return out
 
@@ -250,6 +258,8 @@ def test_node_conditions_hold_for_reconstructed_traces(node):
         assert "node" in err.where
         return
     assert len(calls) == (1 if kind == "neumann" else 2)  # first solve, then limited traces
+    assert calls[-1] is not None
+    calls = [c for c in calls if c is not None]
     cells = plan.cell[0]
     s = plan.orientation[0]
     A0, beta, A_c, p_ext = lay.A0[cells], lay.beta[cells], lay.A_c[cells], lay.p_ext[cells]
