@@ -331,3 +331,11 @@ def test_cli_run_streams_into_the_output_folder(tmp_path, capsys):
     assert saved["meta"]["stats"]["cycles"] == meta["stats"]["cycles"] < 6
     np.testing.assert_array_equal(saved["times"], np.load(tmp_path / "out" / "stream" /
                                                           "times.npy"))
+
+
+def test_stats_time_the_loop_and_its_first_step():
+    res = vesselnet.simulate(vesselnet.load_network(single_vessel(cells=30)), t_end=0.01)
+    st = res.stats
+    assert st["steps"] > 10 and st["cells"] == 30
+    assert 0.0 < st["first_step_time"] <= st["wall_time"]
+    assert st["cell_updates_per_second"] == pytest.approx(st["steps"] * 30 / st["wall_time"])

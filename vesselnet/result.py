@@ -62,7 +62,9 @@ class Result:
         are read lazily.
     stats : dict
         ``steps``, ``cells``, ``wall_time`` [s], ``cell_updates_per_second``,
-        ``t_end`` reached [time], ``lambda_max`` [velocity]; with a
+        ``first_step_time`` [s] (part of ``wall_time``: the first step, which
+        compiles or loads the kernels in a fresh process), ``t_end`` reached
+        [time], ``lambda_max`` [velocity]; with a
         ``run.period`` also ``cycles`` (completed cycles); with
         ``run.until_periodic`` also ``converged`` (bool) and ``periodicity``
         (the cycle-to-cycle difference after each cycle from the second on,

@@ -196,19 +196,21 @@ def simulate(network: Network, t_end: float | None = None, save_at=None, *,
         smp.start(U)
 
     bar = None
-    if progress:
+
+    def progress_bar():  # from the end of the first step: its compilation would skew the ETA
         from tqdm import tqdm
-        bar = tqdm(total=t_end, delay=1.0, unit="s(sim)", leave=False,
-                   bar_format="{l_bar}{bar}| {n:.4g}/{total:.4g} [{elapsed}<{remaining}]")
+        return tqdm(total=t_end, initial=t, delay=1.0, unit="s(sim)", leave=False,
+                    bar_format="{l_bar}{bar}| {n:.4g}/{total:.4g} [{elapsed}<{remaining}]")
     steps, lam_max, t = 0, 0.0, 0.0
     completed, converged = 0, False
+    first_step = 0.0
     start = _time.perf_counter()
 
     def stats(stop_t):
         wall = _time.perf_counter() - start
         out = {"steps": steps, "cells": layout.size, "wall_time": wall,
                "cell_updates_per_second": steps * layout.size / wall if wall > 0 else 0.0,
-               "t_end": stop_t, "lambda_max": lam_max}
+               "first_step_time": first_step, "t_end": stop_t, "lambda_max": lam_max}
         if period:
             out["cycles"] = (completed if periodic is not None
                              else int(math.floor(stop_t / period * (1 + _SAME_TIME))))
@@ -224,12 +226,16 @@ def simulate(network: Network, t_end: float | None = None, save_at=None, *,
                 t0 = t
                 dt, lam = scheme.step(U, t, remaining)
                 steps += 1
+                if steps == 1:  # with the kernels' compilation or loading in a fresh process
+                    first_step = _time.perf_counter() - start
                 lam_max = max(lam_max, lam)
                 t = target if dt >= remaining else t + dt
                 for smp in samplers:
                     smp.step(t0, t, U)
                 if bar is not None:
-                    bar.update(dt)
+                    bar.update(t - t0)
+                elif progress:
+                    bar = progress_bar()
             if is_save:
                 save(target)
             if cycle:
