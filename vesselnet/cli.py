@@ -139,9 +139,11 @@ def _run(args) -> int:
         cycles = f", {st['cycles']} cycles"
         if "converged" in st:
             cycles += " (periodic)" if st["converged"] else " (not periodic yet)"
-    first = st.get("first_step_time", 0.0)
-    compiling = (f"; the first step {first:.3g} s: compiling or loading the kernels"
-                 if first > 0.5 * st.get("wall_time", 0.0) and first > 0.1 else "")
+    # all but the steps after the first: the set-up, the kernels' compilation (a fresh
+    # installation) or loading (a fresh process), the first step
+    setup = wall - (st.get("wall_time", 0.0) - st.get("first_step_time", 0.0))
+    compiling = (f"; {setup:.2g} s of it setting up and compiling or loading the kernels"
+                 if setup > 0.5 * wall and setup > 0.2 else "")
     print(f"{net.name}: t_end {st['t_end']:.6g} {_time_label(net)}{cycles}, {st['steps']} steps, "
           f"{st['cells']} cells, wall time {wall:.3g} s ({rate:.3g} cell updates/s{compiling})")
     pngs = sum(1 for f in files if f.suffix == ".png")
