@@ -133,7 +133,10 @@ def _run(args) -> int:
     wall = time.perf_counter() - start
     files = _save(result, out, not args.no_plots)
     st = result.stats
-    rate = st.get("cell_updates_per_second", 0.0)
+    # the rate of the steps after the first (which may compile or load the kernels)
+    loop = st.get("wall_time", 0.0) - st.get("first_step_time", 0.0)
+    rate = ((st["steps"] - 1) * st["cells"] / loop if st["steps"] > 1 and loop > 0
+            else st.get("cell_updates_per_second", 0.0))
     cycles = ""
     if "cycles" in st:
         cycles = f", {st['cycles']} cycles"
@@ -141,7 +144,7 @@ def _run(args) -> int:
             cycles += " (periodic)" if st["converged"] else " (not periodic yet)"
     # all but the steps after the first: the set-up, the kernels' compilation (a fresh
     # installation) or loading (a fresh process), the first step
-    setup = wall - (st.get("wall_time", 0.0) - st.get("first_step_time", 0.0))
+    setup = wall - loop
     compiling = (f"; {setup:.2g} s of it setting up and compiling or loading the kernels"
                  if setup > 0.5 * wall and setup > 0.2 else "")
     print(f"{net.name}: t_end {st['t_end']:.6g} {_time_label(net)}{cycles}, {st['steps']} steps, "
