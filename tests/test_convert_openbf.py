@@ -285,7 +285,8 @@ def test_aspirator_has_two_inlets(tmp_path):
 
 def test_run_section(inlet):
     net = convert_mapping(tiny_model(), source_dir=inlet)
-    assert net["run"] == {"t_end": 1.6, "save_at": [0.8, 1.0, 1.2, 1.4, 1.6]}
+    assert net["run"] == {"cycles": 2, "period": 0.8, "t_end": 1.6,
+                          "save_at": [0.8, 1.0, 1.2, 1.4, 1.6]}
     assert net["solver"] == {"order": 1, "cfl": 0.9}
     assert convert_mapping(tiny_model(), source_dir=inlet, cycles=5)["run"]["t_end"] == 4.0
 

@@ -546,7 +546,7 @@ def _face_areas(A, p, sp, r0, beta, A_c, p_ext):
 
 @jit
 def _face_blood(Af, u, p, sp, su, d, rho):
-    """``(u, p, A u, u^2/2 + p/rho)`` of the face on side ``d`` (+-1) of a cell, with area ``Af``."""
+    """``(u, p, A u, u^2/2 + p/rho)`` of the face on side ``d`` (+-1) of a cell with area ``Af``."""
     pf = p + 0.5 * d * sp
     uf = u + 0.5 * d * su
     return uf, pf, Af * uf, energy_flux(uf, pf, rho)
@@ -802,9 +802,10 @@ def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, r0, be
     next to the node it removes the overshoot the extrapolation would feed
     the node.
 
-    ``r0`` is ``sqrt(A0)`` per cell.  At a boundary (``boundary[q]``: one end per node) with supercritical
-    inflow (``s u >= c``) both characteristics enter the vessel and nothing
-    inside it is upwind: the trace is the cell average (zero slopes).
+    ``r0`` is ``sqrt(A0)`` per cell.  At a boundary (``boundary[q]``: one end
+    per node) with supercritical inflow (``s u >= c``) both characteristics
+    enter the vessel and nothing inside it is upwind: the trace is the cell
+    average (zero slopes).
     (Without this, a shock reaching the pressure inlet of the
     occlusion-aspiration experiment grows without bound.)
     """

@@ -38,9 +38,10 @@ openBF                       vesselnet
                              per unit mass); default 9 in 1.x, 2 in 2.x
 ``blood: rho, mu``           ``blood: {density, viscosity}``
 ``Ccfl``                     ``solver: {order: 1, cfl: Ccfl}`` (0.9 if Ccfl is not in (0, 1])
-``cycles``, ``jump``         ``run: t_end = cycles * T``; ``save_at`` = the ``jump`` times
-                             ``(cycles-1) T + k T/(jump-1)`` of the last cycle (openBF's
-                             ``.last`` sampling); T = period of the first inlet table
+``cycles``, ``jump``         ``run: {cycles, period: T, t_end: cycles * T}``; ``save_at``
+                             = the ``jump`` times ``(cycles-1) T + k T/(jump-1)`` of the last
+                             cycle (openBF's ``.last`` sampling); T = period of the first inlet
+                             table
 ===========================  ================================================================
 
 **Tube law.** openBF: ``P = Pext + b (sqrt(A/A0) - 1)`` with
@@ -538,7 +539,7 @@ class _Converter:
             "vessels": [self.vessel(v, p0) for v in vessels],
             "nodes": nodes,
             "solver": {"order": 1, "cfl": ccfl if 0.0 < ccfl <= 1.0 else 0.9},
-            "run": {"t_end": t_end, "save_at": save_at},
+            "run": {"cycles": cycles, "period": period, "t_end": t_end, "save_at": save_at},
         }
         return _Result(mapping, inlets)
 
