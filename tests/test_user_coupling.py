@@ -287,3 +287,43 @@ def test_docs_extending_code_runs(monkeypatch):
     F_A, F_u, _ = build(Stenosis, tr2, K=3.0).fluxes(tr2)
     G_A, G_u, _ = build(example().Stenosis, tr2, K=3.0).fluxes(tr2)
     np.testing.assert_array_equal(F_A, G_A)
+
+
+# -- a user condition that drives the catheter velocity (its own catheter_flux) ---------------
+class _CatheterPump(vesselnet.nodes.NodeCondition):
+    """Transparent for blood; feeds the catheter from a ghost velocity ``w = -100 cm/s``."""
+
+    type_name = "test-catheter-pump"
+
+    def solve(self, tr):
+        return tr.v_A.copy(), tr.v_u.copy()
+
+    def catheter_flux(self, tr):
+        w_ghost = -100.0  # the central flux between the trace and the ghost
+        return (0.25 * (tr.w ** 2 + w_ghost ** 2)
+                - 0.5 * tr.lam * tr.orientation * (tr.w - w_ghost))
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_a_node_can_set_a_resting_catheter_in_motion(monkeypatch, order):
+    """A node's catheter flux moves ``w`` even where every ``w`` starts at zero (the schemes
+    skip the catheter row while it is zero, but not at the node's end)."""
+    from vesselnet.nodes import base
+
+    vesselnet.node_types()  # the built-ins first: they must stay in the real registry
+    monkeypatch.setattr(base, "_BUILTIN", dict(base._BUILTIN))
+    register(_CatheterPump)
+
+    def run(w0):
+        doc = {"name": "pump", "units": "cgs", "blood": {"density": 1.0},
+               "vessels": [{"name": "v", "from": "a", "to": "b", "length": 5.0, "radius": 0.5,
+                            "wall": {"young_modulus": 3e6, "thickness": 0.05}, "cells": 60,
+                            "catheter": {"radius": 0.1, "velocity": w0}}],
+               "nodes": {"a": {"type": "test-catheter-pump"}, "b": {"type": "neumann"}},
+               "initial": {"pressure": 0.0, "velocity": 0.0},
+               "solver": {"order": order, "cfl": 0.5}, "run": {"t_end": 5e-4}}
+        return vesselnet.simulate(vesselnet.load_network(doc)).states[-1]
+
+    at_rest, barely_moving = run(0.0), run(1e-300)  # the second never skips the row
+    assert np.abs(at_rest[2]).max() > 10.0
+    np.testing.assert_allclose(at_rest, barely_moving, rtol=0, atol=1e-12)

@@ -372,13 +372,19 @@ def advance_cells(U, lam, dt, f1, D, cflag, cellpar, flags, ends, sidx, F, faces
     ``FL`` / ``FR`` too).  Returns whether the new state is admissible
     (positive areas, finite values).
 
-    Where :func:`interior_fluxes` found every ``w`` zero (``flags[1] == 0``) the
-    ``w`` row is neither updated (it stays zero, exactly what the update would
-    give up to the sign of zero) nor copied to ``old``.
+    Where :func:`interior_fluxes` found every ``w`` zero (``flags[1] == 0``) and
+    no node flux ``H`` is non-zero (else ``flags[1]`` is set here), the ``w`` row
+    is neither updated (it stays zero, exactly what the update would give up to
+    the sign of zero) nor copied to ``old``.
     """
     n = U.shape[1]
     h = 0.5 * lam
     moving = flags[1] != 0
+    if not moving:  # a node may drive the catheter velocity: a non-zero flux H of an end
+        for q in range(sidx.shape[1]):
+            if F[sidx[1, q] + 2 * sidx[2, q]] != 0.0:
+                moving = True
+        flags[1] = moving
     inv_dx = cellpar[0]
     K_R = cellpar[1]
     FL = faces[0]

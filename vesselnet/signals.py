@@ -634,7 +634,9 @@ class CallableSignal(Signal):
 
     ``func`` is first called with the whole array of times; if that fails or
     gives a result of the wrong shape, it is called once per time with a
-    float.
+    float.  Like every signal it must be a function of time only: a boundary
+    condition evaluates it once per time and re-uses the value (the
+    second-order scheme solves each node several times at one time).
 
     Parameters
     ----------
