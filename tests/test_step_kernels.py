@@ -6,6 +6,8 @@ checked against the pre-optimisation results in ``test_speed_regression.py``.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -81,3 +83,25 @@ def test_boundary_signals_are_evaluated_once_per_time():
     for t in (0.0, 0.0, 0.5, 0.5, 0.5, 0.25, 0.0):
         assert inflow.kernel_params(t)[0, 0] == 5.0 + t
     assert calls == [0.0, 0.5, 0.25, 0.0]
+
+
+def test_kernel_cache_is_stamped_with_every_kernel_source(tmp_path, monkeypatch):
+    """An edit of model.py, kernels.py or a node module invalidates every cached kernel."""
+    import shutil
+
+    from vesselnet import _cache
+
+    locator = kernels.pressure._cache._impl.locator
+    assert locator.get_source_stamp()[1] == _cache.SOURCE_FINGERPRINT
+    package = Path(kernels.__file__).resolve().parent
+    copy = tmp_path / "vesselnet"
+    shutil.copytree(package, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(_cache, "_PACKAGE", copy)
+    assert _cache._fingerprint() == _cache.SOURCE_FINGERPRINT
+    for name in ("model.py", "kernels.py", "nodes/junction.py"):
+        original = (copy / name).read_text()
+        (copy / name).write_text(original + "\n# edited\n")
+        assert _cache._fingerprint() != _cache.SOURCE_FINGERPRINT, name
+        (copy / name).write_text(original)
+    (copy / "cli.py").write_text("# not compiled\n")  # not a kernel source
+    assert _cache._fingerprint() == _cache.SOURCE_FINGERPRINT

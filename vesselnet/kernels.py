@@ -3,7 +3,7 @@
 The formulas are not repeated here: the tube law and fluxes of
 :mod:`vesselnet.model` are compiled as they are (they are written to work on
 scalars and arrays), and the kernels only arrange the loops over the flat cell
-array.  Every kernel is cached on disk (``cache=True``); the first call of a
+array.  Every kernel is cached on disk (:func:`jit`); the first call of a
 fresh installation compiles them (a few seconds, reported by the benchmark).
 
 A first-order step is :func:`interior_fluxes` and :func:`advance_cells` around
@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 
 from . import model
+from ._cache import enable_caching
 
 __all__ = ["jit", "speed", "interior_fluxes", "advance_cells", "central_flux", "central_fluxes",
            "conservative", "friction", "update", "area_jump", "face_law", "law_area_jump",
@@ -26,8 +27,12 @@ __all__ = ["jit", "speed", "interior_fluxes", "advance_cells", "central_flux", "
 
 
 def jit(func):
-    """Compile ``func`` with numba in the project's settings (nopython, cached)."""
-    return njit(cache=True, fastmath=False, error_model="numpy")(func)
+    """Compile ``func`` with numba in the project's settings (nopython, cached on disk).
+
+    The cache is invalidated by an edit of any kernel source of the package
+    (:mod:`vesselnet._cache`), not only of ``func``'s own file.
+    """
+    return enable_caching(njit(fastmath=False, error_model="numpy")(func))
 
 
 pressure = jit(model.pressure)
