@@ -388,7 +388,7 @@ class MUSCLScheme(CentralScheme):
                                    self._spd, self._wflags)
 
     def _node_fluxes(self, U, lam, t):
-        """Limit the end cells of the reconstructed ``U`` and solve every node batch (flat ``_F``)."""
+        """Limit the end cells of the reconstructed ``U``; solve every node batch (flat ``_F``)."""
         lay = self.layout
         pc, zc, S, AF = self._pc, self._zc, self._S, self._AF
         if self._limit_plans:
@@ -402,25 +402,26 @@ class MUSCLScheme(CentralScheme):
                     kernels.zero_slopes(plan.cell, U, S, AF)
                     which = np.setdiff1d(which, entries)
             kernels.limit_ends(self._G, self._F, self._gidx, self._sidx, which, self._boundary,
-                               self._first, self._last, U, pc, zc, lay.sqrt_A0, lay.beta, lay.A_c,
-                               lay.p_ext, lay.rho, lam, S, AF)
+                               self._first, self._last, U, pc, zc, lay.sqrt_A0, lay.beta,
+                               lay.A_c, lay.p_ext, lay.rho, lam, S, AF)
         kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
         for plan in self.plans:
             plan.fluxes(lam, t)
 
-    def _stage(self, U, lam, t, dt, out, t_good=None, base=None):
-        """``out = U + dt L(U, t)`` of the reconstructed ``U`` (:meth:`_reconstruct`), or its mean with ``base``.
+    def _stage(self, U, lam, t, dt, out, base=None):
+        """``out = U + dt L(U, t)`` of the reconstructed ``U``, or its mean with ``base``.
 
-        Raises :class:`SimulationError` (last good time ``t_good``, default
-        ``t``) with the first state that is not admissible.
+        ``U`` must have been reconstructed first (:meth:`_reconstruct`).
+
+        Raises :class:`SimulationError` (time ``t``) with the first state that
+        is not admissible, or from a node.
         """
-        t_good = t if t_good is None else t_good
         self._node_fluxes(U, lam, t)
         bad = self._update(U, lam, dt, out, base)
         if bad == -2:  # only the stage value before the mean with base is bad: report it
             self._update(U, lam, dt, out, None)
         if bad != -1:
-            self._raise_state(out, t_good, "")
+            self._raise_state(out, t, "")
 
     def _update(self, U, lam, dt, out, base):
         lay = self.layout
@@ -457,17 +458,15 @@ class MUSCLScheme(CentralScheme):
         U1, U2 = self._U1, self._U2
         try:
             # stage 1: predictor U1 = U + dt L(U, t)
-            self._stage(U, lam, t, dt, U1, t)
+            self._stage(U, lam, t, dt, U1)
             for p, F in zip(stateful, F0):
                 F[...] = p.flux_A
                 p.condition.advance(p.traces(lam, t), p.flux_A, dt)
             # stage 2: U2 = (U + U1 + dt L(U1, t + dt)) / 2
             lam2 = max(lam, self._reconstruct(U1))
             try:
-                self._stage(U1, lam2, t + dt, dt, U2, t, base=U)
-            except SimulationError as err:  # a node of the second stage: time t + dt
-                if err.time == t:
-                    raise
+                self._stage(U1, lam2, t + dt, dt, U2, base=U)
+            except SimulationError as err:  # raised at t + dt: the last good time is t
                 raise SimulationError(err.message, where=err.where, time=t,
                                       cell=err.cell) from err
         except BaseException:
