@@ -1,4 +1,4 @@
-"""Pieces of the fused time step: the speed maximum, the tube law in roots, signal caching.
+"""Pieces of the fused time step: the speed maximum, the tube law in roots and products, signal caching.
 
 These are the parts the speed work of issue 5 added to the step; the step as a whole is
 checked against the pre-optimisation results in ``test_speed_regression.py``.
@@ -56,13 +56,44 @@ def test_tube_law_in_roots_is_the_tube_law(A, A0, beta, A_c, p_ext):
     assert r * r - A_c == model.area_from_pressure(p, A0, beta, A_c, p_ext)
 
 
-def test_second_order_speed_comes_with_the_reconstruction():
-    net = vesselnet.load_network({**single_vessel(cells=50), "solver": {"order": 2}})
+@settings(max_examples=200, deadline=None)
+@given(st.floats(1e-6, 1e3), st.floats(1e2, 1e9), st.floats(0.5, 2.0))
+def test_wave_speed_without_catheter_is_the_wave_speed(A, beta, rho):
+    """The product form of the second-order reconstruction agrees with the model to round-off."""
+    c = model.wave_speed(A, beta, 0.0, rho)
+    k = beta / (2.0 * rho)
+    for f in (model.wave_speed_no_catheter, kernels.wave_speed_no_catheter):
+        assert f(np.sqrt(A), k) == pytest.approx(c, rel=4e-16, abs=0.0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-5e4, 5e4), st.floats(-5e4, 5e4), st.floats(1e-3, 10.0), st.floats(1e4, 1e7),
+       st.floats(0.0, 0.5), st.floats(-1e3, 1e3))
+def test_law_area_jump_is_the_difference_of_the_areas(pl, pr, A0, beta, A_c, p_ext):
+    """The difference-of-squares form is the difference of ``area_from_pressure`` (round-off of
+    the areas), and exactly zero between equal pressures (a state at rest stays at rest)."""
+    want = (model.area_from_pressure(pr, A0, beta, A_c, p_ext)
+            - model.area_from_pressure(pl, A0, beta, A_c, p_ext))
+    scale = max(abs(model.area_from_pressure(p, A0, beta, A_c, p_ext)) + A_c for p in (pl, pr))
+    got = kernels.law_area_jump(pl, pr, A0, beta, A_c, p_ext)
+    assert abs(got - want) <= 8e-16 * scale
+    assert kernels.law_area_jump(pl, pl, A0, beta, A_c, p_ext) == 0.0
+
+
+@pytest.mark.parametrize("catheter", [False, True])
+def test_second_order_speed_comes_with_the_reconstruction(catheter):
+    spec = single_vessel(cells=50)
+    if catheter:  # the catheter cells take the wave speed with the catheter area
+        spec["vessels"][0]["catheter"] = {"radius": 0.1, "velocity": 0.0}
+    net = vesselnet.load_network({**spec, "solver": {"order": 2}})
     lay = Layout(net)
     scheme = make_scheme(lay, net.solver)
     U = lay.initial_state()
     U[1] = np.linspace(-300.0, 500.0, lay.size)
-    assert scheme._reconstruct(U) == scheme.speed(U)
+    assert scheme._reconstruct(U) == pytest.approx(scheme.speed(U), rel=4e-16, abs=0.0)
+    if catheter:
+        U[2] = np.linspace(-1e4, 2e4, lay.size)  # |w| is the fastest
+        assert scheme._reconstruct(U) == scheme.speed(U) == 2e4
     U[1, 17] = np.nan
     assert np.isnan(scheme._reconstruct(U)) and np.isnan(scheme.speed(U))
 

@@ -37,6 +37,7 @@ def jit(func):
 
 pressure = jit(model.pressure)
 wave_speed = jit(model.wave_speed)
+wave_speed_no_catheter = jit(model.wave_speed_no_catheter)
 area_from_pressure = jit(model.area_from_pressure)
 tube_pressure = jit(model.tube_pressure)
 root_at_pressure = jit(model.root_at_pressure)
@@ -66,15 +67,19 @@ def face_law(A0l, A0r, betal, betar, A_cl, A_cr, p_extl, p_extr):
 @jit
 def law_area_jump(pl, pr, A0, beta, A_c, p_ext):
     """Difference of the areas of the pressures ``pr`` and ``pl`` under one tube law."""
-    return root_law_area_jump(pl, pr, np.sqrt(A0), beta, A_c, p_ext)
+    return root_law_area_jump(pl, pr, np.sqrt(A0), 1.0 / beta, p_ext)
 
 
 @jit
-def root_law_area_jump(pl, pr, r0, beta, A_c, p_ext):
-    """:func:`law_area_jump` with ``r0 = sqrt(A0)`` given (:func:`area_from_pressure` in roots)."""
-    rr = root_at_pressure(pr, r0, beta, p_ext)
-    rl = root_at_pressure(pl, r0, beta, p_ext)
-    return (rr * rr - A_c) - (rl * rl - A_c)
+def root_law_area_jump(pl, pr, r0, inv_beta, p_ext):
+    """:func:`law_area_jump` with ``r0 = sqrt(A0)`` and ``inv_beta = 1 / beta`` given.
+
+    The areas are :func:`area_from_pressure`, ``r^2 - A_c`` with ``r = r0 +
+    (p - p_ext) / beta``; their difference is written as ``(r_r - r_l) (r_r +
+    r_l)`` (``A_c`` cancels): no division, no cancellation of the two areas,
+    and exactly 0 where ``pl == pr``.
+    """
+    return (pr - pl) * inv_beta * (2.0 * r0 + (pr + pl - 2.0 * p_ext) * inv_beta)
 
 
 @jit
@@ -195,8 +200,7 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
     tube law changes inside a vessel, ``D[j]`` receives the area difference
     the central flux diffuses there, the taper-aware
     :func:`mean_law_area_jump` (with the faces' laws :func:`face_law`
-    precomputed in ``fix_law``, rows ``sqrt(A0), beta, A_c, p_ext`` of the
-    faces of the runs, in run order); elsewhere it is ``A[j+1] - A[j]`` and computed where used
+    precomputed in ``fix_law``, rows ``sqrt(A0), 1 / beta, p_ext`` by face); elsewhere it is ``A[j+1] - A[j]`` and computed where used
     (:func:`_jump`).  The traces ``(A, u, w, v_A, v_u, p)`` of the
     cells ``gidx[0]`` are gathered into the flat ``G`` at ``gidx[1] + row *
     gidx[2]`` (all node batches at once).
@@ -239,15 +243,10 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
     flags[1] = moving
     a0 = fix_law[0]
     b0 = fix_law[1]
-    c0 = fix_law[2]
-    e0 = fix_law[3]
-    m = 0
+    e0 = fix_law[2]
     for k in range(fix.shape[0]):
-        lo = fix[k, 0]
-        for i in range(lo, fix[k, 1]):
-            q = m + i - lo
-            D[i] = root_law_area_jump(p[i], p[i + 1], a0[q], b0[q], c0[q], e0[q])
-        m += fix[k, 1] - lo
+        for i in range(fix[k, 0], fix[k, 1]):
+            D[i] = root_law_area_jump(p[i], p[i + 1], a0[i], b0[i], e0[i])
     for q in range(gidx.shape[1]):
         i = gidx[0, q]
         b = gidx[1, q]
@@ -542,13 +541,21 @@ def _char_slopes(dlp, dlu, drp, dru, z, limiter):
 
 
 @jit
-def _face_areas(A, p, sp, r0, beta, A_c, p_ext):
+def _interior_slopes(p0, p1, p2, u0, u1, u2, z, limiter):
+    """Limited slopes ``(s_p, s_u)`` of a cell with the values ``p1, u1`` and neighbours ``p0, u0`` and ``p2, u2``."""
+    return _char_slopes(p1 - p0, u1 - u0, p2 - p1, u2 - u1, z, limiter)
+
+
+@jit
+def _face_areas(A, p, sp, r0, inv_beta, A_c, p_ext):
     """``(A_left, A_right, s_p)`` of a cell; ``s_p = 0`` (both faces ``A``) if a face area is not positive.
 
-    ``r0 = sqrt(A0)``; the areas are :func:`area_from_pressure` of the face pressures.
+    ``r0 = sqrt(A0)``, ``inv_beta = 1 / beta``; the areas are
+    :func:`area_from_pressure` of the face pressures (the division by ``beta``
+    of :func:`root_at_pressure` as a product with its stored reciprocal).
     """
-    rL = root_at_pressure(p - 0.5 * sp, r0, beta, p_ext)
-    rR = root_at_pressure(p + 0.5 * sp, r0, beta, p_ext)
+    rL = r0 + (p - 0.5 * sp - p_ext) * inv_beta
+    rR = r0 + (p + 0.5 * sp - p_ext) * inv_beta
     aL = rL * rL - A_c
     aR = rR * rR - A_c
     ok = (aL > 0.0) & (aR > 0.0) & (sp != 0.0)
@@ -643,13 +650,17 @@ def max_speed(spd):
 
 
 @jit
-def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner5, limiter, pc,
-                zc, S, AF, spd, wflags):
+def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, limiter, pc, zc, S,
+                AF, spd, wflags):
     """Cell pressures ``pc``, impedances ``zc = rho c``, limited slopes ``S``, face areas ``AF``.
 
     Returns the relaxation speed ``max(|u| + c, |w|)`` of ``U`` (paper (20),
     ``|w|`` where ``catheter``; NaN if a speed is NaN), from the same wave
-    speeds.  ``r0`` is ``sqrt(A0)`` per cell, ``spd`` scratch for the cell speeds (``cells + 1``).
+    speeds.  ``law`` holds the cells' tube law, rows ``sqrt(A0), beta, 1 /
+    beta, beta / (2 rho), A_c, p_ext``; ``spd`` is scratch for the cell speeds
+    (``cells + 1``).  The wave speed is :func:`wave_speed_no_catheter` in one
+    loop over all cells, then :func:`wave_speed` in the cells ``cath_cells``
+    (those with a catheter area or a catheter).
 
     ``wflags[0]`` is set to whether any catheter velocity ``w`` is not zero;
     where all are, the slopes of ``w`` are zero (``wflags[1]`` records that
@@ -665,14 +676,20 @@ def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner
     interior neighbour -- a second-order extrapolation for smooth flow that
     does not extrapolate a discontinuity one cell inside; :func:`limit_ends`
     then limits it against the node.  One-cell vessels have zero slopes.  A
-    pressure slope that would give a face a non-positive area is set to zero.
-    ``inner5`` flags the cells ``i`` whose five cells ``i-2 .. i+2`` lie in one
+    pressure slope that would give a face a non-positive area is set to zero
+    (:func:`_face_areas`).  ``inner5`` flags the cells ``i`` whose five cells ``i-2 .. i+2`` lie in one
     vessel (``mc-smooth``).
     """
     n = U.shape[1]
     A = U[0]
     u = U[1]
     w = U[2]
+    r0 = law[0]
+    beta = law[1]
+    inv_beta = law[2]
+    k = law[3]
+    A_c = law[4]
+    p_ext = law[5]
     Sp = S[0]
     Su = S[1]
     Sw = S[2]
@@ -681,29 +698,40 @@ def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner
         a = A[i]
         v = u[i]
         ww = w[i]
-        b = beta[i]
-        ac = A_c[i]
-        c = wave_speed(a, b, ac, rho)  # its sqrt(a + ac) is the pressure's (computed once)
-        pi = tube_pressure(np.sqrt(a + ac), r0[i], b, p_ext[i])
-        s = abs(v) + c
-        spd[i] = max(s, abs(ww)) if catheter[i] else s
+        r = np.sqrt(a + A_c[i])
+        c = wave_speed_no_catheter(r, k[i])
+        spd[i] = abs(v) + c
         moving |= ww != 0.0
-        pc[i] = pi
+        pc[i] = tube_pressure(r, r0[i], beta[i], p_ext[i])
+        zc[i] = rho * c
+    for e in range(cath_cells.size):
+        i = cath_cells[e]
+        c = wave_speed(A[i], beta[i], A_c[i], rho)
+        s = abs(u[i]) + c
+        spd[i] = max(s, abs(w[i])) if catheter[i] else s
         zc[i] = rho * c
     lam = max_speed(spd)
     wflags[0] = moving
-    # every cell 1 .. n-2 as if interior (the end cells are redone below)
+    # every cell 1 .. n-2 as if interior (the end cells are redone below); minmod and MC check
+    # the face areas in the same loop, mc-smooth after changing the slopes
+    AL = AF[0]
+    AR = AF[1]
     lim = 1 if limiter == 2 else limiter
-    for i in range(1, n - 1):
-        p0 = pc[i - 1]
-        p1 = pc[i]
-        p2 = pc[i + 1]
-        u0 = u[i - 1]
-        u1 = u[i]
-        u2 = u[i + 1]
-        sp, su = _char_slopes(p1 - p0, u1 - u0, p2 - p1, u2 - u1, zc[i], lim)
-        Sp[i] = sp
-        Su[i] = su
+    if limiter == 2:
+        for i in range(1, n - 1):
+            sp, su = _interior_slopes(pc[i - 1], pc[i], pc[i + 1], u[i - 1], u[i], u[i + 1],
+                                      zc[i], lim)
+            Sp[i] = sp
+            Su[i] = su
+    else:
+        for i in range(1, n - 1):
+            sp, su = _interior_slopes(pc[i - 1], pc[i], pc[i + 1], u[i - 1], u[i], u[i + 1],
+                                      zc[i], lim)
+            aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i], A_c[i], p_ext[i])
+            AL[i] = aL
+            AR[i] = aR
+            Sp[i] = sp
+            Su[i] = su
     if limiter == 2:
         # mc-smooth: where a characteristic variable is smooth over the five cells i-2 .. i+2
         # (of one vessel), its central slope replaces the MC slope: smooth extrema are not
@@ -753,22 +781,30 @@ def reconstruct(U, r0, beta, A_c, p_ext, catheter, rho, first, last, ends, inner
                 su = du
                 sw = dw
             else:
+                # the neighbour's slope before its face areas were checked (minmod, MC: again)
+                if limiter == 2:
+                    spj, suj = S[0, j], S[1, j]
+                else:
+                    spj, suj = _interior_slopes(pc[j - 1], pc[j], pc[j + 1], u[j - 1], u[j],
+                                                u[j + 1], zc[j], lim)
                 iz = 1.0 / zc[i]
-                sP = _minmod(du + dp * iz, S[1, j] + S[0, j] * iz)
-                sM = _minmod(du - dp * iz, S[1, j] - S[0, j] * iz)
+                sP = _minmod(du + dp * iz, suj + spj * iz)
+                sM = _minmod(du - dp * iz, suj - spj * iz)
                 sp = 0.5 * zc[i] * (sP - sM)
                 su = 0.5 * (sP + sM)
                 sw = _minmod(dw, S[2, j])
+        aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i], A_c[i], p_ext[i])
+        AL[i] = aL
+        AR[i] = aR
         S[0, i] = sp
         S[1, i] = su
         S[2, i] = sw
-    AL = AF[0]
-    AR = AF[1]
-    for i in range(n):
-        aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r0[i], beta[i], A_c[i], p_ext[i])
-        AL[i] = aL
-        AR[i] = aR
-        Sp[i] = sp
+    if limiter == 2:  # (the end cells again: their checked slopes give the same areas)
+        for i in range(1, n - 1):
+            aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r0[i], inv_beta[i], A_c[i], p_ext[i])
+            AL[i] = aL
+            AR[i] = aR
+            Sp[i] = sp
     return lam
 
 
@@ -797,8 +833,7 @@ def gather_faces(U, pc, S, AF, rho, gidx, sidx, G):
 
 
 @jit
-def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, r0, beta, A_c, p_ext,
-               rho, lam, S, AF):
+def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, law, rho, lam, S, AF):
     """Limit the slope of the end cells ``which`` (entries of ``gidx``) against their ghost states.
 
     ``G`` holds the traces (from :func:`reconstruct`) and ``F`` (rows ``F_A,
@@ -813,13 +848,18 @@ def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, r0, be
     next to the node it removes the overshoot the extrapolation would feed
     the node.
 
-    ``r0`` is ``sqrt(A0)`` per cell.  At a boundary (``boundary[q]``: one end
+    ``law`` is the cells' tube law as for :func:`reconstruct`.  At a boundary (``boundary[q]``: one end
     per node) with supercritical inflow (``s u >= c``) both characteristics
     enter the vessel and nothing inside it is upwind: the trace is the cell
     average (zero slopes).
     (Without this, a shock reaching the pressure inlet of the
     occlusion-aspiration experiment grows without bound.)
     """
+    r0 = law[0]
+    beta = law[1]
+    inv_beta = law[2]
+    A_c = law[4]
+    p_ext = law[5]
     for e in range(which.size):
         q = which[e]
         i = gidx[0, q]
@@ -851,7 +891,7 @@ def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, r0, be
             sp = 0.5 * z * (sP - sM)
             S[1, i] = 0.5 * (sP + sM)
             S[2, i] = _minmod(S[2, i], 2.0 * s * (U[2, i] - wg))
-        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r0[i], beta[i], A_c[i], p_ext[i])
+        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r0[i], inv_beta[i], A_c[i], p_ext[i])
         AF[0, i] = aL
         AF[1, i] = aR
         S[0, i] = sp
@@ -871,17 +911,18 @@ def zero_slopes(cell, U, S, AF):
 
 
 @jit
-def muscl_faces(U, pc, S, AF, rho, lam, fix, fix_law, wflags, Fc):
+def muscl_faces(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, Fc):
     """Central fluxes (17) of the reconstructed faces: ``Fc[:, j]`` between cells ``j, j+1``.
 
     Between the right face of cell ``j`` and the left face of ``j+1``; the faces
     between two vessels get a meaningless value (the node fluxes replace it).
     Where every ``w`` is zero (``wflags[0] == 0``, from :func:`reconstruct`) the
     catheter row of ``Fc`` is zero (``wflags[2]`` records that it may not be).
-    On the runs ``fix[k, 0] <= j < fix[k, 1]`` where the tube law changes
-    inside a vessel the area jump is the taper-aware
+    On the faces flagged ``TAPERED`` in ``cflag``, where the tube law changes
+    inside a vessel, the area jump is the taper-aware
     :func:`mean_law_area_jump` of the two face pressures (the faces' laws
-    precomputed in ``fix_law`` as for :func:`interior_fluxes`).
+    precomputed in ``fix_law`` as for :func:`interior_fluxes`); selected in the
+    one loop over all faces, which stays vectorised.
     """
     h = 0.5 * lam
     u = U[1]
@@ -894,6 +935,9 @@ def muscl_faces(U, pc, S, AF, rho, lam, fix, fix_law, wflags, Fc):
     FA = Fc[0]
     Fu = Fc[1]
     Fw = Fc[2]
+    a0 = fix_law[0]
+    b0 = fix_law[1]
+    e0 = fix_law[2]
     m = U.shape[1] - 1
     for j in range(m):
         i = j + 1
@@ -901,7 +945,8 @@ def muscl_faces(U, pc, S, AF, rho, lam, fix, fix_law, wflags, Fc):
         Ar = AL[i]
         ul, pl, fAl, ful = _face_blood(Al, u[j], pc[j], Sp[j], Su[j], 1.0, rho)
         ur, pr, fAr, fur = _face_blood(Ar, u[i], pc[i], Sp[i], Su[i], -1.0, rho)
-        FA[j] = central_flux(fAl, fAr, Ar - Al, h)
+        d = root_law_area_jump(pl, pr, a0[j], b0[j], e0[j]) if cflag[j] & TAPERED else Ar - Al
+        FA[j] = central_flux(fAl, fAr, d, h)
         Fu[j] = central_flux(ful, fur, ur - ul, h)
     if wflags[0]:
         for j in range(m):
@@ -912,23 +957,6 @@ def muscl_faces(U, pc, S, AF, rho, lam, fix, fix_law, wflags, Fc):
     elif wflags[2]:
         Fw[:] = 0.0
         wflags[2] = 0
-    a0 = fix_law[0]
-    b0 = fix_law[1]
-    c0 = fix_law[2]
-    e0 = fix_law[3]
-    m = 0
-    for k in range(fix.shape[0]):
-        lo = fix[k, 0]
-        for j in range(lo, fix[k, 1]):
-            q = m + j - lo
-            i = j + 1
-            pl = pc[j] + 0.5 * Sp[j]
-            pr = pc[i] - 0.5 * Sp[i]
-            fAl = AR[j] * (u[j] + 0.5 * Su[j])
-            fAr = AL[i] * (u[i] - 0.5 * Su[i])
-            FA[j] = central_flux(fAl, fAr, root_law_area_jump(pl, pr, a0[q], b0[q], c0[q], e0[q]),
-                                 h)
-        m += fix[k, 1] - lo
 
 
 @jit
@@ -957,8 +985,8 @@ def scatter_flat(sidx, F, FL, FR):
 
 
 @jit
-def muscl_update(U, pc, S, AF, rho, lam, fix, fix_law, wflags, first, last, ends, inv_dx, K_R, dt,
-                 sidx, F, Fc, FL, FR, average, base, out):
+def muscl_update(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, first, last, ends, inv_dx, K_R,
+                 dt, sidx, F, Fc, FL, FR, average, base, out):
     """One forward-Euler stage ``out = U + dt L(U)`` of the reconstructed scheme.
 
     The node fluxes (flat ``F``) go to the faces at vessel ends (``FL, FR``),
@@ -972,7 +1000,7 @@ def muscl_update(U, pc, S, AF, rho, lam, fix, fix_law, wflags, first, last, ends
     stage value before averaging is not.
     """
     scatter_flat(sidx, F, FL, FR)
-    muscl_faces(U, pc, S, AF, rho, lam, fix, fix_law, wflags, Fc)
+    muscl_faces(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, Fc)
     n = U.shape[1]
     ok = True
     # every cell but the first and last as if interior, in one vectorised loop (the cells

@@ -36,6 +36,7 @@ __all__ = [
     "area_from_pressure",
     "root_at_pressure",
     "wave_speed",
+    "wave_speed_no_catheter",
     "energy_flux",
 ]
 
@@ -107,6 +108,17 @@ def wave_speed(A, beta, A_c, rho):
     This is paper eq. (20): ``c = sqrt(beta / (2 rho)) sqrt(A) / (A + A_c)**(1/4)``.
     """
     return np.sqrt(beta * A / (2.0 * rho * np.sqrt(A + A_c)))
+
+
+@register_jitable
+def wave_speed_no_catheter(root, k):
+    r""":func:`wave_speed` where there is no catheter (``A_c = 0``): :math:`c = \sqrt{k \sqrt{A}}` [length/time].
+
+    ``root = sqrt(A)`` [length] and ``k = beta / (2 rho)`` [length^2/time^2
+    per length, precomputed per cell]: ``A / sqrt(A) = sqrt(A)`` turns the
+    division of :func:`wave_speed` into a product (the same value to round-off).
+    """
+    return np.sqrt(k * root)
 
 
 def energy_flux(u, p, rho):

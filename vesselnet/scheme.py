@@ -143,11 +143,13 @@ class CentralScheme:
         self._fix = self._taper_runs(lay)
         faces = np.concatenate([np.arange(a, b) for a, b in self._fix] + [np.zeros(0, int)])
         self._cflag[faces] |= kernels.TAPERED
-        # the tube law of those faces, rows sqrt(A0), beta, A_c, p_ext
-        self._fix_law = np.ascontiguousarray(np.stack(kernels.face_law(
-            lay.A0[faces], lay.A0[faces + 1], lay.beta[faces], lay.beta[faces + 1],
-            lay.A_c[faces], lay.A_c[faces + 1], lay.p_ext[faces], lay.p_ext[faces + 1])))
-        self._fix_law[0] = np.sqrt(self._fix_law[0])
+        # the tube law of those faces, rows sqrt(A0), 1 / beta, p_ext, by face (zero elsewhere;
+        # kernels.root_law_area_jump)
+        a0, b0, _, e0 = kernels.face_law(lay.A0[faces], lay.A0[faces + 1], lay.beta[faces],
+                                         lay.beta[faces + 1], lay.A_c[faces], lay.A_c[faces + 1],
+                                         lay.p_ext[faces], lay.p_ext[faces + 1])
+        self._fix_law = np.zeros((3, n))
+        self._fix_law[:, faces] = [np.sqrt(a0), 1.0 / b0, e0]
         # work arrays: pressure, physical flux v_u, area jumps across the tapered faces j | j+1
         self._p = np.empty(n)
         self._f1 = np.empty(n)
@@ -345,6 +347,12 @@ class MUSCLScheme(CentralScheme):
         self._zc = np.empty(n)
         self._S = np.zeros((3, n))
         self._AF = np.empty((2, n))
+        # the cells' tube law, rows sqrt(A0), beta, 1 / beta, beta / (2 rho), A_c, p_ext, and the
+        # cells whose wave speed needs the catheter area (kernels.reconstruct)
+        lay = layout
+        self._muscl_law = np.stack([lay.sqrt_A0, lay.beta, 1.0 / lay.beta,
+                                    lay.beta / (2.0 * lay.rho), lay.A_c, lay.p_ext])
+        self._cath_cells = np.flatnonzero(lay.catheter | (lay.A_c != 0.0)).astype(np.int64)
         self._spd = np.empty(n + 1)  # cell speeds and their maximum
         # any w != 0; the w slopes, the w face fluxes may be non-zero (kernels.reconstruct)
         self._wflags = np.ones(3, dtype=np.int64)
@@ -382,8 +390,8 @@ class MUSCLScheme(CentralScheme):
     def _reconstruct(self, U):
         """Cell pressures, impedances, limited slopes and face areas of ``U``; its speed ``lam``."""
         lay = self.layout
-        return kernels.reconstruct(U, lay.sqrt_A0, lay.beta, lay.A_c, lay.p_ext, lay.catheter,
-                                   lay.rho, self._first, self._last, self._ends, self._inner5,
+        return kernels.reconstruct(U, self._muscl_law, lay.catheter, self._cath_cells, lay.rho,
+                                   self._first, self._last, self._ends, self._inner5,
                                    self.limiter, self._pc, self._zc, self._S, self._AF,
                                    self._spd, self._wflags)
 
@@ -402,8 +410,8 @@ class MUSCLScheme(CentralScheme):
                     kernels.zero_slopes(plan.cell, U, S, AF)
                     which = np.setdiff1d(which, entries)
             kernels.limit_ends(self._G, self._F, self._gidx, self._sidx, which, self._boundary,
-                               self._first, self._last, U, pc, zc, lay.sqrt_A0, lay.beta,
-                               lay.A_c, lay.p_ext, lay.rho, lam, S, AF)
+                               self._first, self._last, U, pc, zc, self._muscl_law, lay.rho,
+                               lam, S, AF)
         kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
         for plan in self.plans:
             plan.fluxes(lam, t)
@@ -425,7 +433,7 @@ class MUSCLScheme(CentralScheme):
 
     def _update(self, U, lam, dt, out, base):
         lay = self.layout
-        return kernels.muscl_update(U, self._pc, self._S, self._AF, lay.rho, lam, self._fix,
+        return kernels.muscl_update(U, self._pc, self._S, self._AF, lay.rho, lam, self._cflag,
                                     self._fix_law, self._wflags, self._first, self._last,
                                     self._ends, self.inv_dx, lay.K_R, dt, self._sidx,
                                     self._F, self._Fc, self._FLm, self._FRm, base is not None,
@@ -440,7 +448,7 @@ class MUSCLScheme(CentralScheme):
         self._node_fluxes(U, lam, t)
         lay = self.layout
         kernels.scatter_flat(self._sidx, self._F, self._FLm, self._FRm)
-        kernels.muscl_faces(U, self._pc, self._S, self._AF, lay.rho, lam, self._fix,
+        kernels.muscl_faces(U, self._pc, self._S, self._AF, lay.rho, lam, self._cflag,
                             self._fix_law, self._wflags, self._Fc)
         FL, FR = self._FLm.copy(), self._FRm.copy()
         kernels.face_arrays(self._Fc, self._first, self._last, FL, FR)
