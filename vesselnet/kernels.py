@@ -651,8 +651,10 @@ def max_speed(spd):
 
 @jit
 def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, limiter, pc, zc, S,
-                AF, spd, wflags):
+                AF, spd, wflags, gidx, sidx, G):
     """Cell pressures ``pc``, impedances ``zc = rho c``, limited slopes ``S``, face areas ``AF``.
+
+    The traces of every node end go to ``G`` (:func:`gather_faces`).
 
     Returns the relaxation speed ``max(|u| + c, |w|)`` of ``U`` (paper (20),
     ``|w|`` where ``catheter``; NaN if a speed is NaN), from the same wave
@@ -805,6 +807,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
             AL[i] = aL
             AR[i] = aR
             Sp[i] = sp
+    gather_faces(U, pc, S, AF, rho, gidx, sidx, G)
     return lam
 
 
@@ -837,7 +840,8 @@ def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, law, r
     """Limit the slope of the end cells ``which`` (entries of ``gidx``) against their ghost states.
 
     ``G`` holds the traces (from :func:`reconstruct`) and ``F`` (rows ``F_A,
-    F_u, H``) the fluxes the node conditions returned for them.  The ghost
+    F_u, H``) the fluxes the node conditions returned for them; the traces of
+    the limited slopes replace them in ``G`` (:func:`gather_faces`).  The ghost
     state of an end is the intermediate state of the central flux between
     trace and ghost, ``q* = q + s (F - f(q)) / lam`` (on the half-Riemann
     lines, numerics.md section 2).  The end cell's slope is then limited by
@@ -896,6 +900,7 @@ def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, law, r
         AF[1, i] = aR
         S[0, i] = sp
 
+    gather_faces(U, pc, S, AF, rho, gidx, sidx, G)
 
 @jit
 def zero_slopes(cell, U, S, AF):

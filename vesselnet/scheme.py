@@ -393,15 +393,15 @@ class MUSCLScheme(CentralScheme):
         return kernels.reconstruct(U, self._muscl_law, lay.catheter, self._cath_cells, lay.rho,
                                    self._first, self._last, self._ends, self._inner5,
                                    self.limiter, self._pc, self._zc, self._S, self._AF,
-                                   self._spd, self._wflags)
+                                   self._spd, self._wflags, self._gidx, self._sidx, self._G)
 
     def _node_fluxes(self, U, lam, t):
         """Limit the end cells of the reconstructed ``U``; solve every node batch (flat ``_F``)."""
         lay = self.layout
         pc, zc, S, AF = self._pc, self._zc, self._S, self._AF
         if self._limit_plans:
-            # a first node solve on the extrapolated traces gives the ghost states
-            kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
+            # a first node solve on the extrapolated traces (gathered by reconstruct) gives the
+            # ghost states
             which = self._which
             for plan, entries in self._limit_plans:
                 try:
@@ -411,8 +411,7 @@ class MUSCLScheme(CentralScheme):
                     which = np.setdiff1d(which, entries)
             kernels.limit_ends(self._G, self._F, self._gidx, self._sidx, which, self._boundary,
                                self._first, self._last, U, pc, zc, self._muscl_law, lay.rho,
-                               lam, S, AF)
-        kernels.gather_faces(U, pc, S, AF, lay.rho, self._gidx, self._sidx, self._G)
+                               lam, S, AF)  # and gathers the limited traces
         for plan in self.plans:
             plan.fluxes(lam, t)
 
