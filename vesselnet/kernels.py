@@ -991,7 +991,7 @@ def scatter_flat(sidx, F, FL, FR):
 
 @jit
 def muscl_update(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, first, last, ends, inv_dx, K_R,
-                 dt, sidx, F, Fc, FL, FR, average, base, out):
+                 dt, sidx, F, Fc, FL, FR, average, base, base_w, out):
     """One forward-Euler stage ``out = U + dt L(U)`` of the reconstructed scheme.
 
     The node fluxes (flat ``F``) go to the faces at vessel ends (``FL, FR``),
@@ -1000,9 +1000,13 @@ def muscl_update(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, first, last, en
     a vessel start; the right face ``Fc[:, i]``, or ``FR[:, i]`` at a vessel
     end (the cells ``ends``, flagged in ``first`` / ``last``; the cells 0 and
     ``n - 1`` are among them).  With ``average`` (the last stage of Heun's method) ``out`` receives
-    ``(U + dt L(U) + base) / 2`` instead.  Returns -1 if the new state is
-    admissible, else the first cell of ``out`` that is not, or -2 if only the
-    stage value before averaging is not.
+    ``(U + dt L(U) + base) / 2`` instead; ``base_w`` tells whether a ``w`` of
+    ``base`` may be non-zero.  Where every ``w`` of ``U`` (``wflags[0]`` of
+    :func:`reconstruct`) and of ``base`` is zero, so is every catheter flux of
+    an interior face, and the interior cells' ``w`` stay exactly zero: that
+    loop leaves the ``w`` row out (a fifth of its memory traffic).  Returns -1
+    if the new state is admissible, else the first cell of ``out`` that is
+    not, or -2 if only the stage value before averaging is not.
     """
     scatter_flat(sidx, F, FL, FR)
     muscl_faces(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, Fc)
@@ -1010,20 +1014,35 @@ def muscl_update(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, first, last, en
     ok = True
     # every cell but the first and last as if interior, in one vectorised loop (the cells
     # next to a node are redone below with their node fluxes)
-    for i in range(1, n - 1):
-        A, uu, ww = _update_cell(U[0, i], U[1, i], U[2, i], Fc[0, i - 1], Fc[1, i - 1],
-                                 Fc[2, i - 1], Fc[0, i], Fc[1, i], Fc[2, i], inv_dx[i], K_R[i],
-                                 dt)
-        good = _admissible(A, uu, ww)
-        if average:
-            A = (A + base[0, i]) * 0.5
-            uu = (uu + base[1, i]) * 0.5
-            ww = (ww + base[2, i]) * 0.5
-            good &= _admissible(A, uu, ww)
-        ok &= good | first[i] | last[i]
-        out[0, i] = A
-        out[1, i] = uu
-        out[2, i] = ww
+    if wflags[0] or (average and base_w):
+        for i in range(1, n - 1):
+            A, uu, ww = _update_cell(U[0, i], U[1, i], U[2, i], Fc[0, i - 1], Fc[1, i - 1],
+                                     Fc[2, i - 1], Fc[0, i], Fc[1, i], Fc[2, i], inv_dx[i],
+                                     K_R[i], dt)
+            good = _admissible(A, uu, ww)
+            if average:
+                A = (A + base[0, i]) * 0.5
+                uu = (uu + base[1, i]) * 0.5
+                ww = (ww + base[2, i]) * 0.5
+                good &= _admissible(A, uu, ww)
+            ok &= good | first[i] | last[i]
+            out[0, i] = A
+            out[1, i] = uu
+            out[2, i] = ww
+    else:  # the same with every w and catheter flux zero (the compiler folds them)
+        for i in range(1, n - 1):
+            A, uu, ww = _update_cell(U[0, i], U[1, i], 0.0, Fc[0, i - 1], Fc[1, i - 1], 0.0,
+                                     Fc[0, i], Fc[1, i], 0.0, inv_dx[i], K_R[i], dt)
+            good = _admissible(A, uu, ww)
+            if average:
+                A = (A + base[0, i]) * 0.5
+                uu = (uu + base[1, i]) * 0.5
+                ww = (ww + 0.0) * 0.5
+                good &= _admissible(A, uu, ww)
+            ok &= good | first[i] | last[i]
+            out[0, i] = A
+            out[1, i] = uu
+            out[2, i] = ww
     for e in range(ends.size):
         i = ends[e]
         fi = first[i]

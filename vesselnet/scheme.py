@@ -415,7 +415,7 @@ class MUSCLScheme(CentralScheme):
         for plan in self.plans:
             plan.fluxes(lam, t)
 
-    def _stage(self, U, lam, t, dt, out, base=None):
+    def _stage(self, U, lam, t, dt, out, base=None, base_w=True):
         """``out = U + dt L(U, t)`` of the reconstructed ``U``, or its mean with ``base``.
 
         ``U`` must have been reconstructed first (:meth:`_reconstruct`).
@@ -424,19 +424,19 @@ class MUSCLScheme(CentralScheme):
         is not admissible, or from a node.
         """
         self._node_fluxes(U, lam, t)
-        bad = self._update(U, lam, dt, out, base)
+        bad = self._update(U, lam, dt, out, base, base_w)
         if bad == -2:  # only the stage value before the mean with base is bad: report it
             self._update(U, lam, dt, out, None)
         if bad != -1:
             self._raise_state(out, t, "")
 
-    def _update(self, U, lam, dt, out, base):
+    def _update(self, U, lam, dt, out, base, base_w=True):
         lay = self.layout
         return kernels.muscl_update(U, self._pc, self._S, self._AF, lay.rho, lam, self._cflag,
                                     self._fix_law, self._wflags, self._first, self._last,
                                     self._ends, self.inv_dx, lay.K_R, dt, self._sidx,
                                     self._F, self._Fc, self._FLm, self._FRm, base is not None,
-                                    U if base is None else base, out)
+                                    U if base is None else base, base_w, out)
 
     def face_fluxes(self, U, lam, t):
         """Fluxes through the left and right face of every cell, ``(FL, FR)`` (for inspection).
@@ -457,6 +457,7 @@ class MUSCLScheme(CentralScheme):
         lam = self._reconstruct(U)
         if not (lam > 0.0 and lam < _INF):
             self._raise_state(U, t, "non-finite state")
+        moving = bool(self._wflags[0])  # a catheter velocity of U is not zero
         dt = min(self.cfl * self.dx_min / lam, dt_max)
         stateful, saved, F0 = self._lumped, self._saved, self._F0
         for p, old in zip(stateful, saved):
@@ -472,7 +473,7 @@ class MUSCLScheme(CentralScheme):
             # stage 2: U2 = (U + U1 + dt L(U1, t + dt)) / 2
             lam2 = max(lam, self._reconstruct(U1))
             try:
-                self._stage(U1, lam2, t + dt, dt, U2, base=U)
+                self._stage(U1, lam2, t + dt, dt, U2, base=U, base_w=moving)
             except SimulationError as err:  # raised at t + dt: the last good time is t
                 raise SimulationError(err.message, where=err.where, time=t,
                                       cell=err.cell) from err
