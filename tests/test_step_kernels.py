@@ -26,9 +26,9 @@ speeds = st.lists(st.one_of(st.just(0.0), st.floats(0.0, 1e300), st.just(np.inf)
 
 @settings(max_examples=200, deadline=None)
 @given(speeds)
-def test_max_speed_is_the_maximum(values):
-    spd = np.array(values + [0.0])
-    assert kernels.max_speed(spd) == max(values)
+def test_maximum_of_speed_bits_is_the_maximum_speed(values):
+    top = max(int(kernels.speed_bits(v)) for v in values)
+    assert kernels.bits_speed(np.uint64(top)) == max(values)
 
 
 with np.errstate(invalid="ignore"):
@@ -36,12 +36,19 @@ with np.errstate(invalid="ignore"):
 
 
 @pytest.mark.parametrize("nan", [np.nan, -np.nan, DEFAULT_NAN])
-@pytest.mark.parametrize("where", [0, 57, 199])
-def test_max_speed_propagates_nan_of_either_sign(nan, where):
-    spd = np.linspace(0.0, 1e3, 201)
-    spd[-1] = 0.0  # scratch
-    spd[where] = nan
-    assert np.isnan(kernels.max_speed(spd))
+def test_speed_bits_of_nan_of_either_sign_lie_above_every_speed(nan):
+    assert int(kernels.speed_bits(nan)) > int(kernels.speed_bits(np.inf))
+    assert np.isnan(kernels.bits_speed(np.uint64(kernels.speed_bits(nan))))
+
+
+@pytest.mark.parametrize("where", [0, 17, 49])
+def test_second_order_speed_is_nan_where_a_state_is(where):
+    net = vesselnet.load_network({**single_vessel(cells=50), "solver": {"order": 2}})
+    scheme = make_scheme(Layout(net), net.solver)
+    U = scheme.layout.initial_state()
+    for nan in (np.nan, -np.nan, DEFAULT_NAN):
+        U[1, where] = nan
+        assert np.isnan(scheme._reconstruct(U))
 
 
 @settings(max_examples=100, deadline=None)

@@ -16,7 +16,9 @@ loop writes are separate objects.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.extending import intrinsic
 
 from . import model
 from ._cache import enable_caching
@@ -630,39 +632,62 @@ def _smooth_char(d0p, d1p, d2p, d3p, d0u, d1u, d2u, d3u, iz, inner, sp, su):
     return sP, sM
 
 
-@jit
-def max_speed(spd):
-    """Maximum of the speeds ``spd[:-1]`` (each ``+0``, positive or NaN), NaN if one is NaN.
+@intrinsic
+def _bits(typingctx, x):
+    """The bit pattern of a double as an unsigned 64-bit integer (a bit cast, no conversion)."""
+    if x != types.float64:
+        return None
 
-    The maximum of the bit patterns as unsigned integers: for non-negative
-    doubles their order, and every NaN (of either sign) lies above ``inf``.
-    Unlike a floating-point maximum with a NaN test, this loop vectorises.
-    The last entry of ``spd`` is scratch (it returns the maximum as a double).
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.IntType(64))
+
+    return types.uint64(types.float64), codegen
+
+
+@intrinsic
+def _from_bits(typingctx, b):
+    """The double of a bit pattern (the inverse of :func:`_bits`)."""
+    if b != types.uint64:
+        return None
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.DoubleType())
+
+    return types.float64(types.uint64), codegen
+
+
+@jit
+def speed_bits(s):
+    """:func:`_bits` of a speed ``s`` (``+0``, positive or NaN): their maximum is that of the speeds.
+
+    As unsigned integers the bit patterns of non-negative doubles keep their
+    order and every NaN (of either sign) lies above ``inf``; a maximum of them
+    vectorises where a floating-point maximum with a NaN test does not.
     """
-    bits = spd.view(np.uint64)
-    n = bits.size - 1
-    m = np.uint64(0)
-    for i in range(n):
-        b = bits[i]
-        m = b if b > m else m
-    bits[n] = m
-    return spd[n]
+    return _bits(s)
+
+
+@jit
+def bits_speed(b):
+    """The speed of the bit pattern ``b`` (:func:`speed_bits`)."""
+    return _from_bits(b)
 
 
 @jit
 def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, limiter, pc, zc, S,
-                AF, spd, wflags, gidx, sidx, G):
+                AF, wflags, gidx, sidx, G):
     """Cell pressures ``pc``, impedances ``zc = rho c``, limited slopes ``S``, face areas ``AF``.
 
     The traces of every node end go to ``G`` (:func:`gather_faces`).
 
     Returns the relaxation speed ``max(|u| + c, |w|)`` of ``U`` (paper (20),
     ``|w|`` where ``catheter``; NaN if a speed is NaN), from the same wave
-    speeds.  ``law`` holds the cells' tube law, rows ``sqrt(A0), beta, 1 /
-    beta, beta / (2 rho), A_c, p_ext``; ``spd`` is scratch for the cell speeds
-    (``cells + 1``).  The wave speed is :func:`wave_speed_no_catheter` in one
-    loop over all cells, then :func:`wave_speed` in the cells ``cath_cells``
-    (those with a catheter area or a catheter).
+    speeds, as the maximum of their :func:`speed_bits`.  ``law`` holds the
+    cells' tube law, rows ``sqrt(A0), beta, 1 / beta, k, A_c, p_ext`` with ``k
+    = beta / (2 rho)``.  The wave speed is :func:`wave_speed_no_catheter` in
+    one loop over all cells, then :func:`wave_speed` in the cells
+    ``cath_cells`` (those of ``catheter``: ``A_c`` is zero elsewhere), where
+    ``k`` is zero: their first speed is ``|u|``, below their own.
 
     ``wflags[0]`` is set to whether any catheter velocity ``w`` is not zero;
     where all are, the slopes of ``w`` are zero (``wflags[1]`` records that
@@ -696,13 +721,14 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
     Su = S[1]
     Sw = S[2]
     moving = False
+    top = np.uint64(0)  # the largest speed_bits (k = 0 in catheter cells: |u| < their speed)
     for i in range(n):
         a = A[i]
         v = u[i]
         ww = w[i]
         r = np.sqrt(a + A_c[i])
         c = wave_speed_no_catheter(r, k[i])
-        spd[i] = abs(v) + c
+        top = max(top, speed_bits(abs(v) + c))
         moving |= ww != 0.0
         pc[i] = tube_pressure(r, r0[i], beta[i], p_ext[i])
         zc[i] = rho * c
@@ -710,9 +736,9 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         i = cath_cells[e]
         c = wave_speed(A[i], beta[i], A_c[i], rho)
         s = abs(u[i]) + c
-        spd[i] = max(s, abs(w[i])) if catheter[i] else s
+        top = max(top, speed_bits(max(s, abs(w[i])) if catheter[i] else s))
         zc[i] = rho * c
-    lam = max_speed(spd)
+    lam = bits_speed(top)
     wflags[0] = moving
     # every cell 1 .. n-2 as if interior (the end cells are redone below); minmod and MC check
     # the face areas in the same loop, mc-smooth after changing the slopes

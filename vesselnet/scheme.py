@@ -347,13 +347,14 @@ class MUSCLScheme(CentralScheme):
         self._zc = np.empty(n)
         self._S = np.zeros((3, n))
         self._AF = np.empty((2, n))
-        # the cells' tube law, rows sqrt(A0), beta, 1 / beta, beta / (2 rho), A_c, p_ext, and the
-        # cells whose wave speed needs the catheter area (kernels.reconstruct)
+        # the cells' tube law, rows sqrt(A0), beta, 1 / beta, beta / (2 rho) (0 with a catheter),
+        # A_c, p_ext, and the cells whose wave speed needs the catheter area and |w|
+        # (kernels.reconstruct)
         lay = layout
         self._muscl_law = np.stack([lay.sqrt_A0, lay.beta, 1.0 / lay.beta,
-                                    lay.beta / (2.0 * lay.rho), lay.A_c, lay.p_ext])
-        self._cath_cells = np.flatnonzero(lay.catheter | (lay.A_c != 0.0)).astype(np.int64)
-        self._spd = np.empty(n + 1)  # cell speeds and their maximum
+                                    np.where(lay.catheter, 0.0, lay.beta / (2.0 * lay.rho)),
+                                    lay.A_c, lay.p_ext])
+        self._cath_cells = np.flatnonzero(lay.catheter).astype(np.int64)  # A_c = 0 elsewhere
         # any w != 0; the w slopes, the w face fluxes may be non-zero (kernels.reconstruct)
         self._wflags = np.ones(3, dtype=np.int64)
         # cells i whose five cells i-2 .. i+2 lie in one vessel (mc-smooth)
@@ -393,7 +394,7 @@ class MUSCLScheme(CentralScheme):
         return kernels.reconstruct(U, self._muscl_law, lay.catheter, self._cath_cells, lay.rho,
                                    self._first, self._last, self._ends, self._inner5,
                                    self.limiter, self._pc, self._zc, self._S, self._AF,
-                                   self._spd, self._wflags, self._gidx, self._sidx, self._G)
+                                   self._wflags, self._gidx, self._sidx, self._G)
 
     def _node_fluxes(self, U, lam, t):
         """Limit the end cells of the reconstructed ``U``; solve every node batch (flat ``_F``)."""
