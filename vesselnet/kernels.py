@@ -862,7 +862,7 @@ def gather_faces(U, pc, S, AF, rho, gidx, sidx, G):
 
 
 @jit
-def limit_ends(G, F, gidx, sidx, which, boundary, first, last, U, pc, zc, law, rho, lam, S, AF):
+def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, law, rho, S, AF):
     """Limit the slope of the end cells ``which`` (entries of ``gidx``) against their ghost states.
 
     ``G`` holds the traces (from :func:`reconstruct`) and ``F`` (rows ``F_A,
@@ -1016,8 +1016,8 @@ def scatter_flat(sidx, F, FL, FR):
 
 
 @jit
-def muscl_update(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, first, last, ends, inv_dx, K_R,
-                 dt, sidx, F, Fc, FL, FR, average, base, base_w, out):
+def muscl_update(U, lam, dt, average, base, base_w, out, pc, S, AF, rho, cflag, fix_law, wflags,
+                 first, last, ends, inv_dx, K_R, sidx, F, Fc, FL, FR):
     """One forward-Euler stage ``out = U + dt L(U)`` of the reconstructed scheme.
 
     The node fluxes (flat ``F``) go to the faces at vessel ends (``FL, FR``),

@@ -37,6 +37,9 @@ __all__ = ["CentralScheme"]
 _INF = float("inf")
 _interior_fluxes = kernels.interior_fluxes
 _advance_cells = kernels.advance_cells
+_reconstruct = kernels.reconstruct
+_limit_ends = kernels.limit_ends
+_muscl_update = kernels.muscl_update
 
 
 class _BatchPlan:
@@ -387,19 +390,24 @@ class MUSCLScheme(CentralScheme):
         self._saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in self._lumped]
         self._F0 = [np.empty_like(p.flux_A) for p in self._lumped]
         self._boundary = np.array(boundary, dtype=np.bool_)
+        # the kernels' arguments after the state (and lam, dt, ...), looked up once
+        self._reconstruct_args = (self._muscl_law, lay.catheter, self._cath_cells, lay.rho,
+                                  self._first, self._last, self._ends, self._inner5,
+                                  self.limiter, self._pc, self._zc, self._S, self._AF,
+                                  self._wflags, self._gidx, self._sidx, self._G)
+        self._limit_args = (self._G, self._F, self._gidx, self._sidx, self._boundary,
+                            self._first, self._last, self._pc, self._zc, self._muscl_law,
+                            lay.rho, self._S, self._AF)
+        self._update_args = (self._pc, self._S, self._AF, lay.rho, self._cflag, self._fix_law,
+                             self._wflags, self._first, self._last, self._ends, self.inv_dx,
+                             lay.K_R, self._sidx, self._F, self._Fc, self._FLm, self._FRm)
 
     def _reconstruct(self, U):
         """Cell pressures, impedances, limited slopes and face areas of ``U``; its speed ``lam``."""
-        lay = self.layout
-        return kernels.reconstruct(U, self._muscl_law, lay.catheter, self._cath_cells, lay.rho,
-                                   self._first, self._last, self._ends, self._inner5,
-                                   self.limiter, self._pc, self._zc, self._S, self._AF,
-                                   self._wflags, self._gidx, self._sidx, self._G)
+        return _reconstruct(U, *self._reconstruct_args)
 
     def _node_fluxes(self, U, lam, t):
         """Limit the end cells of the reconstructed ``U``; solve every node batch (flat ``_F``)."""
-        lay = self.layout
-        pc, zc, S, AF = self._pc, self._zc, self._S, self._AF
         if self._limit_plans:
             # a first node solve on the extrapolated traces (gathered by reconstruct) gives the
             # ghost states
@@ -408,11 +416,9 @@ class MUSCLScheme(CentralScheme):
                 try:
                     plan.fluxes(lam, t)
                 except SimulationError:  # these traces fail: cell averages instead
-                    kernels.zero_slopes(plan.cell, U, S, AF)
+                    kernels.zero_slopes(plan.cell, U, self._S, self._AF)
                     which = np.setdiff1d(which, entries)
-            kernels.limit_ends(self._G, self._F, self._gidx, self._sidx, which, self._boundary,
-                               self._first, self._last, U, pc, zc, self._muscl_law, lay.rho,
-                               lam, S, AF)  # and gathers the limited traces
+            _limit_ends(U, lam, which, *self._limit_args)  # and gathers the limited traces
         for plan in self.plans:
             plan.fluxes(lam, t)
 
@@ -432,12 +438,8 @@ class MUSCLScheme(CentralScheme):
             self._raise_state(out, t, "")
 
     def _update(self, U, lam, dt, out, base, base_w=True):
-        lay = self.layout
-        return kernels.muscl_update(U, self._pc, self._S, self._AF, lay.rho, lam, self._cflag,
-                                    self._fix_law, self._wflags, self._first, self._last,
-                                    self._ends, self.inv_dx, lay.K_R, dt, self._sidx,
-                                    self._F, self._Fc, self._FLm, self._FRm, base is not None,
-                                    U if base is None else base, base_w, out)
+        return _muscl_update(U, lam, dt, base is not None, U if base is None else base, base_w,
+                             out, *self._update_args)
 
     def face_fluxes(self, U, lam, t):
         """Fluxes through the left and right face of every cell, ``(FL, FR)`` (for inspection).
