@@ -890,6 +890,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
     inv_beta = law[2]
     A_c = law[4]
     p_ext = law[5]
+    inv_lam = 1.0 / lam  # (the ends are a chain of scalar operations: no divisions in it)
     for e in range(which.size):
         q = which[e]
         i = gidx[0, q]
@@ -906,10 +907,10 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
             S[1, i] = 0.0
             S[2, i] = 0.0
         else:
-            Ag = G[b] + s * (F[bf] - G[b + 3 * st]) / lam
-            ug = G[b + st] + s * (F[bf + sf] - G[b + 4 * st]) / lam
+            Ag = G[b] + s * (F[bf] - G[b + 3 * st]) * inv_lam
+            ug = G[b + st] + s * (F[bf + sf] - G[b + 4 * st]) * inv_lam
             wt = G[b + 2 * st]
-            wg = wt + s * (F[bf + 2 * sf] - 0.5 * wt * wt) / lam
+            wg = wt + s * (F[bf + 2 * sf] - 0.5 * wt * wt) * inv_lam
             pg = (tube_pressure(np.sqrt(Ag + A_c[i]), r0[i], beta[i], p_ext[i])
                   if Ag + A_c[i] > 0.0 else pc[i])
             # outer difference per cell width, in the +x direction
