@@ -142,7 +142,7 @@ def check_yardstick(cells=400, steps=200) -> list[str]:
         dt, _ = scheme.step(U, t, np.inf)
         t += dt
     kinds = []
-    for kind in ("c", "numba", "c-scalar"):
+    for kind in ("c", "numba", "c-portable", "c-scalar"):
         out = yardstick.run(cells, steps, kind)
         if out is None:
             continue
@@ -196,12 +196,13 @@ def run_peak_memory(case: Case) -> int:
 def timed(case: Case, repeat: int):
     """Best wall and loop times of ``repeat`` simulate calls, alternating with the yardstick.
 
-    Also the best rate of the scalar (not vectorised) C loop, or NaN without gcc.
+    Also the best rate of the portable C build (plain ``gcc -O3``, the issue's reference loop),
+    or NaN without gcc.
     """
     res = case.run()  # warm: kernels specialised for this network, caches filled
     best = loop = float("inf")
     ybest = None
-    scalar = float("nan")
+    portable = float("nan")
     for _ in range(repeat):
         t0 = time.perf_counter()
         res = case.run()
@@ -211,10 +212,10 @@ def timed(case: Case, repeat: int):
         y = yardstick.yardstick(case.cells, seconds=seconds)
         if ybest is None or y[0] > ybest[0]:
             ybest = y
-        sc = yardstick.measure(case.cells, seconds, "c-scalar", repeat=2)
-        if sc is not None and not sc[0] <= scalar:
-            scalar = sc[0]
-    return best, loop, res, ybest, scalar
+        sc = yardstick.measure(case.cells, seconds, "c-portable", repeat=2)
+        if sc is not None and not sc[0] <= portable:
+            portable = sc[0]
+    return best, loop, res, ybest, portable
 
 
 def main(argv=None):
@@ -239,7 +240,7 @@ def main(argv=None):
 
     head = (f"{'case':18s} {'order':>5s} {'cells':>6s} {'steps':>6s} {'wall s':>8s} "
             f"{'loop s':>8s} {'cell upd/s':>10s} {'yardstick':>10s} {'ratio':>6s} "
-            f"{'scalar C':>9s} {'ratio':>6s} {'peak MB':>8s} {'hot-loop B':>10s} {'grows B':>7s}")
+            f"{'C -O3':>9s} {'ratio':>6s} {'peak MB':>8s} {'hot-loop B':>10s} {'grows B':>7s}")
     print(head)
     rows = []
     for case in cases(args.quick):
@@ -269,6 +270,8 @@ def main(argv=None):
     verdict = [
         (f"ADAN56 order 1 >= {TARGET_ORDER1} x yardstick", adan1[3] / adan1[4] >= TARGET_ORDER1),
         (f"ADAN56 order 2 >= {TARGET_ORDER2} x yardstick", adan2[3] / adan2[4] >= TARGET_ORDER2),
+        (f"ADAN56 order 2 >= {TARGET_ORDER2} x the portable C loop (plain gcc -O3, the issue's "
+         f"'about 1.6e8')", adan2[3] / adan2[8] >= TARGET_ORDER2),
         (f"paper experiments together < {TARGET_PAPER_S} s", wall < TARGET_PAPER_S),
     ]
     for r in rows:

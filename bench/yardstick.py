@@ -17,7 +17,8 @@ no catheter row, no node conditions.  The ``lam`` reduction is exact and NaN-pro
 (unsigned-integer maximum of the bit patterns, which the compiler vectorises), so the loop
 keeps the scheme's failure detection.
 
-The C version is compiled once with ``gcc -O3 -march=native -fno-math-errno
+The C version (the yardstick: build 'c' of :data:`C_BUILDS`; the portable and scalar
+builds are references) is compiled once with ``gcc -O3 -march=native -fno-math-errno
 -ffp-contract=off`` (IEEE arithmetic: no ``-ffast-math``; ``-fno-math-errno`` only lets
 ``sqrt`` be inlined, ``-ffp-contract=off`` keeps ``a*b + c`` from becoming a fused
 multiply-add, which rounds differently) into a shared library in
@@ -108,17 +109,23 @@ double run(long n, long steps, double *restrict A, double *restrict u, double *r
 """
 
 CFLAGS = ["-O3", "-march=native", "-fno-math-errno", "-ffp-contract=off", "-shared", "-fPIC"]
-#: the same C loop without vectorisation ('c-scalar'): the class of the issue's "tight C loop,
-#: about 1.6e8 cell updates per second" (a reference column, not the yardstick)
-SCALAR_FLAGS = ["-fno-tree-vectorize", "-fno-tree-slp-vectorize"]
+#: compiler flags of the C builds: 'c' (the yardstick: vectorised for this processor, AVX2 here),
+#: 'c-portable' (plain ``gcc -O3`` for any x86-64: SSE2, two doubles per instruction; this is
+#: the issue's "tight C loop, about 1.6e8 cell updates per second") and 'c-scalar' (not
+#: vectorised at all); the same IEEE arithmetic, so all give vesselnet's results bit for bit
+C_BUILDS = {
+    "c": CFLAGS,
+    "c-portable": [f for f in CFLAGS if f != "-march=native"],
+    "c-scalar": CFLAGS + ["-fno-tree-vectorize", "-fno-tree-slp-vectorize"],
+}
 
 
-def _c_library(scalar: bool = False):
-    """The compiled C yardstick (cached by source and flags), or ``None`` without gcc."""
+def _c_library(kind: str = "c"):
+    """The compiled C build ``kind`` of :data:`C_BUILDS` (cached by source and flags), or ``None`` without gcc."""
     gcc = shutil.which("gcc")
     if gcc is None:
         return None
-    flags = CFLAGS + (SCALAR_FLAGS if scalar else [])
+    flags = C_BUILDS[kind]
     key = hashlib.sha256((C_SOURCE + " ".join(flags)).encode()).hexdigest()[:16]
     cache = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "vesselnet-bench"
     lib = cache / f"yardstick-{key}.so"
@@ -220,8 +227,8 @@ def run(cells: int, steps: int, kind: str = "c"):
     A, u = A.copy(), u.copy()
     work = [np.sqrt(A)] + [np.empty(cells) for _ in range(5)]
     args = (p["A0"], p["beta"], p["p_ext"], p["rho"], p["K_R"], p["dx"], p["cfl"])
-    if kind in ("c", "c-scalar"):
-        so = _c_library(scalar=kind == "c-scalar")
+    if kind in C_BUILDS:
+        so = _c_library(kind)
         if so is None:
             return None
         ptr = [a.ctypes.data for a in [A, u] + work]
@@ -248,7 +255,7 @@ def network(cells: int, t_end: float):
 
 
 def measure(cells: int, seconds: float = 0.3, kind: str = "c", repeat: int = 3):
-    """Cell updates per second of the ``kind`` ('c', 'c-scalar' or 'numba') yardstick on ``cells`` cells.
+    """Cell updates per second of the ``kind`` (a C build or 'numba') yardstick on ``cells`` cells.
 
     Returns ``(updates_per_second, steps, wall)`` of the best of ``repeat`` runs of about
     ``seconds`` each; ``None`` for a C kind if gcc is missing.
@@ -282,14 +289,14 @@ def main(argv=None):
     ap.add_argument("--cells", type=int, nargs="+", default=[800, 3314, 8933])
     ap.add_argument("--seconds", type=float, default=0.3)
     args = ap.parse_args(argv)
-    print(f"{'cells':>6s} {'C cell upd/s':>13s} {'numba cell upd/s':>17s} "
-          f"{'scalar C (not vectorised)':>26s}")
+    kinds = ["c", "numba", "c-portable", "c-scalar"]
+    print("cell updates per second: " + ", ".join(
+        f"{k} ({' '.join(f for f in C_BUILDS[k] if f not in ('-shared', '-fPIC'))})"
+        if k in C_BUILDS else k for k in kinds))
+    print(f"{'cells':>6s}" + "".join(f"{k:>12s}" for k in kinds))
     for n in args.cells:
-        c = measure(n, args.seconds, "c")
-        nb = measure(n, args.seconds, "numba")
-        sc = measure(n, args.seconds, "c-scalar")
-        print(f"{n:6d} {c[0] if c else float('nan'):13.3g} {nb[0]:17.3g} "
-              f"{sc[0] if sc else float('nan'):26.3g}")
+        rates = [measure(n, args.seconds, k) for k in kinds]
+        print(f"{n:6d}" + "".join(f"{r[0] if r else float('nan'):12.3g}" for r in rates))
 
 
 if __name__ == "__main__":

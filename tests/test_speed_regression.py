@@ -54,3 +54,23 @@ def test_results_match_pre_optimisation_reference(case):
         _close(f"{case} states {q}", states[:, row], want[:, row])
     for k in sorted(keys - {"steps", "times", "states"}):
         _close(f"{case} {k}", got[k], STORED[f"{case}/{k}"])
+
+
+def _bench_module(name):
+    path = Path(__file__).resolve().parent.parent / "bench" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"bench_{name}", path)
+    mod = importlib.util.module_from_spec(spec)
+    import sys
+
+    sys.path.insert(0, str(path.parent))  # run.py imports yardstick
+    try:
+        spec.loader.exec_module(mod)
+    finally:
+        sys.path.remove(str(path.parent))
+    return mod
+
+
+def test_yardstick_computes_vesselnets_first_order_scheme_bit_for_bit():
+    """The speed ratios of ``bench/run.py`` divide by loops of the same scheme, not a cheaper one."""
+    kinds = _bench_module("run").check_yardstick(cells=120, steps=60)  # asserts equality
+    assert "numba" in kinds
