@@ -30,8 +30,12 @@ def _reference_module():
 
 
 REF = _reference_module()
-STORED = np.load(DATA / "speed_reference.npz")
-CASES = REF.cases()
+#: case -> (network mapping, stored arrays): first order against the pre-optimisation code,
+#: second order against the settled scheme before its third speed round (README.md)
+_FIRST = np.load(DATA / "speed_reference.npz")
+_SECOND = np.load(DATA / "speed_reference_order2.npz")
+CASES = {**{k: (v, _FIRST) for k, v in REF.cases().items()},
+         **{k: (v, _SECOND) for k, v in REF.cases_order2().items()}}
 
 
 def _close(name, got, want):
@@ -44,16 +48,17 @@ def _close(name, got, want):
 
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_results_match_pre_optimisation_reference(case):
-    got = REF.run(CASES[case])
-    keys = {k.split("/", 1)[1] for k in STORED.files if k.startswith(case + "/")}
+    data, stored = CASES[case]
+    got = REF.run(data)
+    keys = {k.split("/", 1)[1] for k in stored.files if k.startswith(case + "/")}
     assert keys and keys == set(got), (sorted(keys ^ set(got)))
-    assert int(got["steps"]) == int(STORED[f"{case}/steps"])
-    np.testing.assert_array_equal(got["times"], STORED[f"{case}/times"])
-    states, want = got["states"], STORED[f"{case}/states"]
+    assert int(got["steps"]) == int(stored[f"{case}/steps"])
+    np.testing.assert_array_equal(got["times"], stored[f"{case}/times"])
+    states, want = got["states"], stored[f"{case}/states"]
     for row, q in enumerate("Auw"):  # each quantity against its own magnitude
         _close(f"{case} states {q}", states[:, row], want[:, row])
     for k in sorted(keys - {"steps", "times", "states"}):
-        _close(f"{case} {k}", got[k], STORED[f"{case}/{k}"])
+        _close(f"{case} {k}", got[k], stored[f"{case}/{k}"])
 
 
 def _bench_module(name):

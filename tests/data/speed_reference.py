@@ -18,6 +18,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
 OUT = HERE / "speed_reference.npz"
+OUT2 = HERE / "speed_reference_order2.npz"
 
 
 def _wall():
@@ -79,17 +80,38 @@ def small_network(order):
         "run": {"t_end": 0.06, "save_at": [0.01, 0.02, 0.03, 0.04, 0.05],
                 "probes": [{"vessel": "b", "position": 2.5}]},
     }
-    if order == 2:
-        # no lumped state at order 2: how the Heun stages advance it is a modelling choice
-        # (being revised), not an optimisation, and must not make this test fail
-        data["nodes"]["wk"] = {"type": "resistance", "R": 2.2e4}
+    return data
+
+
+def second_order(data, limiter="minmod"):
+    """``data`` at order 2 (cfl 0.5) with ``limiter``."""
+    data = {**data, "solver": {"order": 2, "cfl": 0.5, "limiter": limiter}}
+    return data
+
+
+def insertion():
+    """The paper's insertion-rc025 (the Riemann problem of a catheter's insertion) at 40 cells per vessel."""
+    import yaml
+
+    data = yaml.safe_load((ROOT / "networks" / "paper" / "insertion-rc025.yaml").read_text())
+    for v in data["vessels"]:
+        v["cells"] = 40
     return data
 
 
 def cases():
-    """``name -> network mapping`` of the regression cases (first order, see README.md)."""
+    """``name -> network mapping`` of the first-order regression cases (see README.md)."""
     return {"suction-w5000-40": suction_w5000(),
             "small-order1": small_network(1)}
+
+
+def cases_order2():
+    """``name -> network mapping`` of the second-order regression cases (see README.md)."""
+    return {"small-order2": small_network(2),
+            "small-order2-mc": second_order(small_network(2), "mc"),
+            "small-order2-mc-smooth": second_order(small_network(2), "mc-smooth"),
+            "suction-w5000-40-order2": second_order(suction_w5000()),
+            "insertion-rc025-40-order2": second_order(insertion())}
 
 
 def run(data):
@@ -108,15 +130,18 @@ def run(data):
     return out
 
 
-def main():
+def main(argv=None):
+    """Write the first-order references, or with ``--order2`` the second-order ones."""
     import vesselnet
 
+    order2 = "--order2" in (sys.argv[1:] if argv is None else argv)
+    out = OUT2 if order2 else OUT
     arrays = {}
-    for name, data in cases().items():
+    for name, data in (cases_order2() if order2 else cases()).items():
         for k, v in run(data).items():
             arrays[f"{name}/{k}"] = v
-    np.savez_compressed(OUT, **arrays)
-    print(f"wrote {OUT} ({len(arrays)} arrays) with vesselnet from {Path(vesselnet.__file__).parent}")
+    np.savez_compressed(out, **arrays)
+    print(f"wrote {out} ({len(arrays)} arrays) with vesselnet from {Path(vesselnet.__file__).parent}")
 
 
 if __name__ == "__main__":
