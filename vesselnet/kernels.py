@@ -69,19 +69,20 @@ def face_law(A0l, A0r, betal, betar, A_cl, A_cr, p_extl, p_extr):
 @jit
 def law_area_jump(pl, pr, A0, beta, A_c, p_ext):
     """Difference of the areas of the pressures ``pr`` and ``pl`` under one tube law."""
-    return root_law_area_jump(pl, pr, np.sqrt(A0), 1.0 / beta, p_ext)
+    inv_beta = 1.0 / beta
+    return root_law_area_jump(pl, pr, 2.0 * (np.sqrt(A0) - p_ext * inv_beta), inv_beta)
 
 
 @jit
-def root_law_area_jump(pl, pr, r0, inv_beta, p_ext):
-    """:func:`law_area_jump` with ``r0 = sqrt(A0)`` and ``inv_beta = 1 / beta`` given.
+def root_law_area_jump(pl, pr, m, inv_beta):
+    """:func:`law_area_jump` with ``m = 2 (sqrt(A0) - p_ext / beta)`` and ``inv_beta = 1 / beta`` given.
 
     The areas are :func:`area_from_pressure`, ``r^2 - A_c`` with ``r = r0 +
     (p - p_ext) / beta``; their difference is written as ``(r_r - r_l) (r_r +
-    r_l)`` (``A_c`` cancels): no division, no cancellation of the two areas,
-    and exactly 0 where ``pl == pr``.
+    r_l) = (pr - pl) / beta (m + (pr + pl) / beta)`` (``A_c`` cancels): no
+    division, no cancellation of the two areas, and exactly 0 where ``pl == pr``.
     """
-    return (pr - pl) * inv_beta * (2.0 * r0 + (pr + pl - 2.0 * p_ext) * inv_beta)
+    return (pr - pl) * inv_beta * (m + (pr + pl) * inv_beta)
 
 
 @jit
@@ -202,7 +203,8 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
     tube law changes inside a vessel, ``D[j]`` receives the area difference
     the central flux diffuses there, the taper-aware
     :func:`mean_law_area_jump` (with the faces' laws :func:`face_law`
-    precomputed in ``fix_law``, rows ``sqrt(A0), 1 / beta, p_ext`` by face); elsewhere it is ``A[j+1] - A[j]`` and computed where used
+    precomputed in ``fix_law``, rows ``2 (sqrt(A0) - p_ext / beta), 1 / beta`` by
+    face: :func:`root_law_area_jump`); elsewhere it is ``A[j+1] - A[j]`` and computed where used
     (:func:`_jump`).  The traces ``(A, u, w, v_A, v_u, p)`` of the
     cells ``gidx[0]`` are gathered into the flat ``G`` at ``gidx[1] + row *
     gidx[2]`` (all node batches at once).
@@ -243,12 +245,11 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
     lam, j = _fastest(A, u, w, beta, A_c, catheter, rho, fast, lam, j)
     flags[0] = j
     flags[1] = moving
-    a0 = fix_law[0]
+    m0 = fix_law[0]
     b0 = fix_law[1]
-    e0 = fix_law[2]
     for k in range(fix.shape[0]):
         for i in range(fix[k, 0], fix[k, 1]):
-            D[i] = root_law_area_jump(p[i], p[i + 1], a0[i], b0[i], e0[i])
+            D[i] = root_law_area_jump(p[i], p[i + 1], m0[i], b0[i])
     for q in range(gidx.shape[1]):
         i = gidx[0, q]
         b = gidx[1, q]
@@ -683,11 +684,14 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
     Returns the relaxation speed ``max(|u| + c, |w|)`` of ``U`` (paper (20),
     ``|w|`` where ``catheter``; NaN if a speed is NaN), from the same wave
     speeds, as the maximum of their :func:`speed_bits`.  ``law`` holds the
-    cells' tube law, rows ``sqrt(A0), beta, 1 / beta, k, A_c, p_ext`` with ``k
-    = beta / (2 rho)``.  The wave speed is :func:`wave_speed_no_catheter` in
-    one loop over all cells, then :func:`wave_speed` in the cells
-    ``cath_cells`` (those of ``catheter``: ``A_c`` is zero elsewhere), where
-    ``k`` is zero: their first speed is ``|u|``, below their own.
+    cells' tube law, rows ``r_z = sqrt(A0) - p_ext / beta, beta, 1 / beta,
+    A_c``: the tube law as :func:`tube_pressure` with the root ``r_z`` where
+    the pressure is zero (the same values where ``p_ext = 0``; one array
+    fewer to read).  The wave speed is :func:`wave_speed_no_catheter` with
+    ``k = beta (0.5 / rho)`` in one loop over all cells, then
+    :func:`wave_speed` in the cells ``cath_cells`` (those of ``catheter``:
+    ``A_c`` is zero elsewhere), whose ``k`` is zero in the first loop: their
+    speed there is ``|u|``, below their own.
 
     ``wflags[0]`` is set to whether any catheter velocity ``w`` is not zero;
     where all are, the slopes of ``w`` are zero (``wflags[1]`` records that
@@ -714,23 +718,23 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
     r0 = law[0]
     beta = law[1]
     inv_beta = law[2]
-    k = law[3]
-    A_c = law[4]
-    p_ext = law[5]
+    A_c = law[3]
+    h = 0.5 / rho
     Sp = S[0]
     Su = S[1]
     Sw = S[2]
     moving = False
-    top = np.uint64(0)  # the largest speed_bits (k = 0 in catheter cells: |u| < their speed)
+    top = np.uint64(0)  # the largest speed_bits
     for i in range(n):
         a = A[i]
         v = u[i]
         ww = w[i]
+        b = beta[i]
         r = np.sqrt(a + A_c[i])
-        c = wave_speed_no_catheter(r, k[i])
+        c = wave_speed_no_catheter(r, 0.0 if catheter[i] else b * h)
         top = max(top, speed_bits(abs(v) + c))
         moving |= ww != 0.0
-        pc[i] = tube_pressure(r, r0[i], beta[i], p_ext[i])
+        pc[i] = tube_pressure(r, r0[i], b, 0.0)
         zc[i] = rho * c
     for e in range(cath_cells.size):
         i = cath_cells[e]
@@ -755,7 +759,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         for i in range(1, n - 1):
             sp, su = _interior_slopes(pc[i - 1], pc[i], pc[i + 1], u[i - 1], u[i], u[i + 1],
                                       zc[i], lim)
-            aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i], A_c[i], p_ext[i])
+            aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i], A_c[i], 0.0)
             AL[i] = aL
             AR[i] = aR
             Sp[i] = sp
@@ -821,7 +825,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
                 sp = 0.5 * zc[i] * (sP - sM)
                 su = 0.5 * (sP + sM)
                 sw = _minmod(dw, S[2, j])
-        aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i], A_c[i], p_ext[i])
+        aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i], A_c[i], 0.0)
         AL[i] = aL
         AR[i] = aR
         S[0, i] = sp
@@ -829,7 +833,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         S[2, i] = sw
     if limiter == 2:  # (the end cells again: their checked slopes give the same areas)
         for i in range(1, n - 1):
-            aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r0[i], inv_beta[i], A_c[i], p_ext[i])
+            aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r0[i], inv_beta[i], A_c[i], 0.0)
             AL[i] = aL
             AR[i] = aR
             Sp[i] = sp
@@ -888,8 +892,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
     r0 = law[0]
     beta = law[1]
     inv_beta = law[2]
-    A_c = law[4]
-    p_ext = law[5]
+    A_c = law[3]
     inv_lam = 1.0 / lam  # (the ends are a chain of scalar operations: no divisions in it)
     for e in range(which.size):
         q = which[e]
@@ -911,7 +914,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
             ug = G[b + st] + s * (F[bf + sf] - G[b + 4 * st]) * inv_lam
             wt = G[b + 2 * st]
             wg = wt + s * (F[bf + 2 * sf] - 0.5 * wt * wt) * inv_lam
-            pg = (tube_pressure(np.sqrt(Ag + A_c[i]), r0[i], beta[i], p_ext[i])
+            pg = (tube_pressure(np.sqrt(Ag + A_c[i]), r0[i], beta[i], 0.0)
                   if Ag + A_c[i] > 0.0 else pc[i])
             # outer difference per cell width, in the +x direction
             dp = 2.0 * s * (pc[i] - pg)
@@ -922,7 +925,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
             sp = 0.5 * z * (sP - sM)
             S[1, i] = 0.5 * (sP + sM)
             S[2, i] = _minmod(S[2, i], 2.0 * s * (U[2, i] - wg))
-        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r0[i], inv_beta[i], A_c[i], p_ext[i])
+        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r0[i], inv_beta[i], A_c[i], 0.0)
         AF[0, i] = aL
         AF[1, i] = aR
         S[0, i] = sp
@@ -967,9 +970,8 @@ def muscl_faces(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, Fc):
     FA = Fc[0]
     Fu = Fc[1]
     Fw = Fc[2]
-    a0 = fix_law[0]
+    m0 = fix_law[0]
     b0 = fix_law[1]
-    e0 = fix_law[2]
     m = U.shape[1] - 1
     for j in range(m):
         i = j + 1
@@ -977,7 +979,7 @@ def muscl_faces(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, Fc):
         Ar = AL[i]
         ul, pl, fAl, ful = _face_blood(Al, u[j], pc[j], Sp[j], Su[j], 1.0, rho)
         ur, pr, fAr, fur = _face_blood(Ar, u[i], pc[i], Sp[i], Su[i], -1.0, rho)
-        d = root_law_area_jump(pl, pr, a0[j], b0[j], e0[j]) if cflag[j] & TAPERED else Ar - Al
+        d = root_law_area_jump(pl, pr, m0[j], b0[j]) if cflag[j] & TAPERED else Ar - Al
         FA[j] = central_flux(fAl, fAr, d, h)
         Fu[j] = central_flux(ful, fur, ur - ul, h)
     if wflags[0]:
