@@ -550,17 +550,20 @@ def _interior_slopes(p0, p1, p2, u0, u1, u2, z, limiter):
 
 
 @jit
-def _face_areas(A, p, sp, r0, inv_beta, A_c, p_ext):
+def _face_areas(A, p, sp, r_z, inv_beta):
     """``(A_left, A_right, s_p)`` of a cell; ``s_p = 0`` (both faces ``A``) if a face area is not positive.
 
-    ``r0 = sqrt(A0)``, ``inv_beta = 1 / beta``; the areas are
-    :func:`area_from_pressure` of the face pressures (the division by ``beta``
-    of :func:`root_at_pressure` as a product with its stored reciprocal).
+    The areas of the face pressures ``p -+ s_p / 2`` under the cell's tube law
+    (:func:`area_from_pressure`; ``r_z`` is the root ``sqrt(A + A_c)`` at zero
+    pressure, ``inv_beta = 1 / beta``), written as the cell's area plus the
+    difference of the squared roots, ``A + (r_f - r)(r_f + r)`` with ``r = r_z
+    + p / beta``: ``A_c`` cancels, no division, and no cancellation of two
+    areas.
     """
-    rL = r0 + (p - 0.5 * sp - p_ext) * inv_beta
-    rR = r0 + (p + 0.5 * sp - p_ext) * inv_beta
-    aL = rL * rL - A_c
-    aR = rR * rR - A_c
+    d = 0.5 * sp * inv_beta  # the roots of the faces are r -+ d
+    r = r_z + p * inv_beta
+    aL = A - d * (2.0 * r - d)
+    aR = A + d * (2.0 * r + d)
     ok = (aL > 0.0) & (aR > 0.0) & (sp != 0.0)
     return (aL if ok else A), (aR if ok else A), (sp if ok else 0.0)
 
@@ -759,7 +762,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         for i in range(1, n - 1):
             sp, su = _interior_slopes(pc[i - 1], pc[i], pc[i + 1], u[i - 1], u[i], u[i + 1],
                                       zc[i], lim)
-            aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i], A_c[i], 0.0)
+            aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i])
             AL[i] = aL
             AR[i] = aR
             Sp[i] = sp
@@ -825,7 +828,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
                 sp = 0.5 * zc[i] * (sP - sM)
                 su = 0.5 * (sP + sM)
                 sw = _minmod(dw, S[2, j])
-        aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i], A_c[i], 0.0)
+        aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i])
         AL[i] = aL
         AR[i] = aR
         S[0, i] = sp
@@ -833,7 +836,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         S[2, i] = sw
     if limiter == 2:  # (the end cells again: their checked slopes give the same areas)
         for i in range(1, n - 1):
-            aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r0[i], inv_beta[i], A_c[i], 0.0)
+            aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r0[i], inv_beta[i])
             AL[i] = aL
             AR[i] = aR
             Sp[i] = sp
@@ -925,7 +928,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
             sp = 0.5 * z * (sP - sM)
             S[1, i] = 0.5 * (sP + sM)
             S[2, i] = _minmod(S[2, i], 2.0 * s * (U[2, i] - wg))
-        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r0[i], inv_beta[i], A_c[i], 0.0)
+        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r0[i], inv_beta[i])
         AF[0, i] = aL
         AF[1, i] = aR
         S[0, i] = sp
