@@ -1022,6 +1022,20 @@ def scatter_flat(sidx, F, FL, FR):
 
 
 @jit
+def _stage_cell(A, u, w, FLA, FLu, FLw, FRA, FRu, FRw, inv_dx, K_R, dt, average, bA, bu, bw):
+    """A cell's stage value (:func:`_update_cell`), or with ``average`` its mean with the base
+    ``(bA, bu, bw)``; whether both are admissible.  ``(A, u, w, ok)``."""
+    A, uu, ww = _update_cell(A, u, w, FLA, FLu, FLw, FRA, FRu, FRw, inv_dx, K_R, dt)
+    good = _admissible(A, uu, ww)
+    if average:
+        A = (A + bA) * 0.5
+        uu = (uu + bu) * 0.5
+        ww = (ww + bw) * 0.5
+        good &= _admissible(A, uu, ww)
+    return A, uu, ww, good
+
+
+@jit
 def muscl_update(U, lam, dt, average, base, base_w, out, pc, S, AF, rho, cflag, fix_law, wflags,
                  first, last, ends, inv_dx, K_R, sidx, F, Fc, FL, FR):
     """One forward-Euler stage ``out = U + dt L(U)`` of the reconstructed scheme.
@@ -1048,29 +1062,19 @@ def muscl_update(U, lam, dt, average, base, base_w, out, pc, S, AF, rho, cflag, 
     # next to a node are redone below with their node fluxes)
     if wflags[0] or (average and base_w):
         for i in range(1, n - 1):
-            A, uu, ww = _update_cell(U[0, i], U[1, i], U[2, i], Fc[0, i - 1], Fc[1, i - 1],
-                                     Fc[2, i - 1], Fc[0, i], Fc[1, i], Fc[2, i], inv_dx[i],
-                                     K_R[i], dt)
-            good = _admissible(A, uu, ww)
-            if average:
-                A = (A + base[0, i]) * 0.5
-                uu = (uu + base[1, i]) * 0.5
-                ww = (ww + base[2, i]) * 0.5
-                good &= _admissible(A, uu, ww)
+            A, uu, ww, good = _stage_cell(U[0, i], U[1, i], U[2, i], Fc[0, i - 1], Fc[1, i - 1],
+                                          Fc[2, i - 1], Fc[0, i], Fc[1, i], Fc[2, i], inv_dx[i],
+                                          K_R[i], dt, average, base[0, i], base[1, i],
+                                          base[2, i])
             ok &= good | first[i] | last[i]
             out[0, i] = A
             out[1, i] = uu
             out[2, i] = ww
     else:  # the same with every w and catheter flux zero (the compiler folds them)
         for i in range(1, n - 1):
-            A, uu, ww = _update_cell(U[0, i], U[1, i], 0.0, Fc[0, i - 1], Fc[1, i - 1], 0.0,
-                                     Fc[0, i], Fc[1, i], 0.0, inv_dx[i], K_R[i], dt)
-            good = _admissible(A, uu, ww)
-            if average:
-                A = (A + base[0, i]) * 0.5
-                uu = (uu + base[1, i]) * 0.5
-                ww = (ww + 0.0) * 0.5
-                good &= _admissible(A, uu, ww)
+            A, uu, ww, good = _stage_cell(U[0, i], U[1, i], 0.0, Fc[0, i - 1], Fc[1, i - 1], 0.0,
+                                          Fc[0, i], Fc[1, i], 0.0, inv_dx[i], K_R[i], dt,
+                                          average, base[0, i], base[1, i], 0.0)
             ok &= good | first[i] | last[i]
             out[0, i] = A
             out[1, i] = uu
@@ -1079,18 +1083,14 @@ def muscl_update(U, lam, dt, average, base, base_w, out, pc, S, AF, rho, cflag, 
         i = ends[e]
         fi = first[i]
         la = last[i]
-        A, uu, ww = _update_cell(U[0, i], U[1, i], U[2, i],
-                                 FL[0, i] if fi else Fc[0, i - 1],
-                                 FL[1, i] if fi else Fc[1, i - 1],
-                                 FL[2, i] if fi else Fc[2, i - 1],
-                                 FR[0, i] if la else Fc[0, i], FR[1, i] if la else Fc[1, i],
-                                 FR[2, i] if la else Fc[2, i], inv_dx[i], K_R[i], dt)
-        ok &= _admissible(A, uu, ww)
-        if average:
-            A = (A + base[0, i]) * 0.5
-            uu = (uu + base[1, i]) * 0.5
-            ww = (ww + base[2, i]) * 0.5
-            ok &= _admissible(A, uu, ww)
+        A, uu, ww, good = _stage_cell(U[0, i], U[1, i], U[2, i],
+                                      FL[0, i] if fi else Fc[0, i - 1],
+                                      FL[1, i] if fi else Fc[1, i - 1],
+                                      FL[2, i] if fi else Fc[2, i - 1],
+                                      FR[0, i] if la else Fc[0, i], FR[1, i] if la else Fc[1, i],
+                                      FR[2, i] if la else Fc[2, i], inv_dx[i], K_R[i], dt,
+                                      average, base[0, i], base[1, i], base[2, i])
+        ok &= good
         out[0, i] = A
         out[1, i] = uu
         out[2, i] = ww
