@@ -109,6 +109,12 @@ def area_jump(Al, Ar, pl, pr, i, j, A0, beta, A_c, p_ext):
                               p_ext[i], p_ext[j])
 
 
+#: unsigned index steps: a loop whose start is not 0 or 1 (``range(2, n - 2)``, ``range(lo, hi)``)
+#: indexes with Python's wraparound of negative indices, which does not vectorise, unless its
+#: indices are unsigned
+_ONE = np.uint64(1)
+_TWO = np.uint64(2)
+
 #: cells per block of :func:`interior_fluxes` (speeds are evaluated block-wise where needed)
 SPEED_BLOCK = 128
 #: relative margin of the speed bound of :func:`_below`
@@ -248,8 +254,8 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
     m0 = fix_law[0]
     b0 = fix_law[1]
     for k in range(fix.shape[0]):
-        for i in range(fix[k, 0], fix[k, 1]):
-            D[i] = root_law_area_jump(p[i], p[i + 1], m0[i], b0[i])
+        for i in range(np.uint64(fix[k, 0]), np.uint64(fix[k, 1])):
+            D[i] = root_law_area_jump(p[i], p[i + _ONE], m0[i], b0[i])
     for q in range(gidx.shape[1]):
         i = gidx[0, q]
         b = gidx[1, q]
@@ -771,18 +777,18 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         # mc-smooth: where a characteristic variable is smooth over the five cells i-2 .. i+2
         # (of one vessel), its central slope replaces the MC slope: smooth extrema are not
         # clipped
-        for i in range(2, n - 2):
+        for i in range(_TWO, np.uint64(max(n - 2, 2))):
             z = zc[i]
             iz = 1.0 / z
             f = inner5[i]
-            d0p = pc[i - 1] - pc[i - 2]
-            d1p = pc[i] - pc[i - 1]
-            d2p = pc[i + 1] - pc[i]
-            d3p = pc[i + 2] - pc[i + 1]
-            d0u = u[i - 1] - u[i - 2]
-            d1u = u[i] - u[i - 1]
-            d2u = u[i + 1] - u[i]
-            d3u = u[i + 2] - u[i + 1]
+            d0p = pc[i - _ONE] - pc[i - _TWO]
+            d1p = pc[i] - pc[i - _ONE]
+            d2p = pc[i + _ONE] - pc[i]
+            d3p = pc[i + _TWO] - pc[i + _ONE]
+            d0u = u[i - _ONE] - u[i - _TWO]
+            d1u = u[i] - u[i - _ONE]
+            d2u = u[i + _ONE] - u[i]
+            d3u = u[i + _TWO] - u[i + _ONE]
             sP, sM = _smooth_char(d0p, d1p, d2p, d3p, d0u, d1u, d2u, d3u, iz, f, Sp[i], Su[i])
             Sp[i] = 0.5 * z * (sP - sM)
             Su[i] = 0.5 * (sP + sM)
@@ -794,11 +800,11 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         Sw[:] = 0.0
         wflags[1] = 0
     if limiter == 2 and moving:
-        for i in range(2, n - 2):
-            if inner5[i] and _smooth(w[i] - 2.0 * w[i - 1] + w[i - 2],
-                                     w[i + 1] - 2.0 * w[i] + w[i - 1],
-                                     w[i + 2] - 2.0 * w[i + 1] + w[i]):
-                Sw[i] = 0.5 * (w[i + 1] - w[i - 1])
+        for i in range(_TWO, np.uint64(max(n - 2, 2))):
+            if inner5[i] and _smooth(w[i] - 2.0 * w[i - _ONE] + w[i - _TWO],
+                                     w[i + _ONE] - 2.0 * w[i] + w[i - _ONE],
+                                     w[i + _TWO] - 2.0 * w[i + _ONE] + w[i]):
+                Sw[i] = 0.5 * (w[i + _ONE] - w[i - _ONE])
     for e in range(ends.size):
         i = ends[e]
         if first[i] and last[i]:
