@@ -75,7 +75,7 @@ def law_area_jump(pl, pr, A0, beta, A_c, p_ext):
 
 @jit
 def root_law_area_jump(pl, pr, m, inv_beta):
-    """:func:`law_area_jump` with ``m = 2 (sqrt(A0) - p_ext / beta)`` and ``inv_beta = 1 / beta`` given.
+    """:func:`law_area_jump` with ``m = 2 (sqrt(A0) - p_ext / beta)`` and ``inv_beta = 1 / beta``.
 
     The areas are :func:`area_from_pressure`, ``r^2 - A_c`` with ``r = r0 +
     (p - p_ext) / beta``; their difference is written as ``(r_r - r_l) (r_r +
@@ -551,7 +551,7 @@ def _char_slopes(dlp, dlu, drp, dru, z, limiter):
 
 @jit
 def _interior_slopes(p0, p1, p2, u0, u1, u2, z, limiter):
-    """Limited slopes ``(s_p, s_u)`` of a cell with the values ``p1, u1`` and neighbours ``p0, u0`` and ``p2, u2``."""
+    """Limited slopes ``(s_p, s_u)`` of a cell ``(p1, u1)`` between ``(p0, u0)`` and ``(p2, u2)``."""
     return _char_slopes(p1 - p0, u1 - u0, p2 - p1, u2 - u1, z, limiter)
 
 
@@ -668,7 +668,7 @@ def _from_bits(typingctx, b):
 
 @jit
 def speed_bits(s):
-    """:func:`_bits` of a speed ``s`` (``+0``, positive or NaN): their maximum is that of the speeds.
+    """:func:`_bits` of a speed ``s`` (``+0``, positive or NaN): their maximum is the speeds'.
 
     As unsigned integers the bit patterns of non-negative doubles keep their
     order and every NaN (of either sign) lies above ``inf``; a maximum of them
@@ -695,8 +695,8 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
     speeds, as the maximum of their :func:`speed_bits`.  ``law`` holds the
     cells' tube law, rows ``r_z = sqrt(A0) - p_ext / beta, beta, 1 / beta,
     A_c``: the tube law as :func:`tube_pressure` with the root ``r_z`` where
-    the pressure is zero (the same values where ``p_ext = 0``; one array
-    fewer to read).  The wave speed is :func:`wave_speed_no_catheter` with
+    the pressure is zero (the same values where ``p_ext = 0``; one array to
+    read instead of two).  The wave speed is :func:`wave_speed_no_catheter` with
     ``k = beta (0.5 / rho)`` in one loop over all cells, then
     :func:`wave_speed` in the cells ``cath_cells`` (those of ``catheter``:
     ``A_c`` is zero elsewhere), whose ``k`` is zero in the first loop: their
@@ -717,14 +717,14 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
     does not extrapolate a discontinuity one cell inside; :func:`limit_ends`
     then limits it against the node.  One-cell vessels have zero slopes.  A
     pressure slope that would give a face a non-positive area is set to zero
-    (:func:`_face_areas`).  ``inner5`` flags the cells ``i`` whose five cells ``i-2 .. i+2`` lie in one
-    vessel (``mc-smooth``).
+    (:func:`_face_areas`).  ``inner5`` flags the cells ``i`` whose five cells
+    ``i-2 .. i+2`` lie in one vessel (``mc-smooth``).
     """
     n = U.shape[1]
     A = U[0]
     u = U[1]
     w = U[2]
-    r0 = law[0]
+    r_z = law[0]  # the root sqrt(A + A_c) at zero pressure
     beta = law[1]
     inv_beta = law[2]
     A_c = law[3]
@@ -743,7 +743,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         c = wave_speed_no_catheter(r, 0.0 if catheter[i] else b * h)
         top = max(top, speed_bits(abs(v) + c))
         moving |= ww != 0.0
-        pc[i] = tube_pressure(r, r0[i], b, 0.0)
+        pc[i] = tube_pressure(r, r_z[i], b, 0.0)
         zc[i] = rho * c
     for e in range(cath_cells.size):
         i = cath_cells[e]
@@ -768,7 +768,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         for i in range(1, n - 1):
             sp, su = _interior_slopes(pc[i - 1], pc[i], pc[i + 1], u[i - 1], u[i], u[i + 1],
                                       zc[i], lim)
-            aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i])
+            aL, aR, sp = _face_areas(A[i], pc[i], sp, r_z[i], inv_beta[i])
             AL[i] = aL
             AR[i] = aR
             Sp[i] = sp
@@ -834,7 +834,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
                 sp = 0.5 * zc[i] * (sP - sM)
                 su = 0.5 * (sP + sM)
                 sw = _minmod(dw, S[2, j])
-        aL, aR, sp = _face_areas(A[i], pc[i], sp, r0[i], inv_beta[i])
+        aL, aR, sp = _face_areas(A[i], pc[i], sp, r_z[i], inv_beta[i])
         AL[i] = aL
         AR[i] = aR
         S[0, i] = sp
@@ -842,7 +842,7 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         S[2, i] = sw
     if limiter == 2:  # (the end cells again: their checked slopes give the same areas)
         for i in range(1, n - 1):
-            aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r0[i], inv_beta[i])
+            aL, aR, sp = _face_areas(A[i], pc[i], Sp[i], r_z[i], inv_beta[i])
             AL[i] = aL
             AR[i] = aR
             Sp[i] = sp
@@ -891,14 +891,14 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
     next to the node it removes the overshoot the extrapolation would feed
     the node.
 
-    ``law`` is the cells' tube law as for :func:`reconstruct`.  At a boundary (``boundary[q]``: one end
-    per node) with supercritical inflow (``s u >= c``) both characteristics
-    enter the vessel and nothing inside it is upwind: the trace is the cell
-    average (zero slopes).
+    ``law`` is the cells' tube law as for :func:`reconstruct`.  At a boundary
+    (``boundary[q]``: one end per node) with supercritical inflow (``s u >=
+    c``) both characteristics enter the vessel and nothing inside it is
+    upwind: the trace is the cell average (zero slopes).
     (Without this, a shock reaching the pressure inlet of the
     occlusion-aspiration experiment grows without bound.)
     """
-    r0 = law[0]
+    r_z = law[0]  # the root sqrt(A + A_c) at zero pressure
     beta = law[1]
     inv_beta = law[2]
     A_c = law[3]
@@ -923,7 +923,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
             ug = G[b + st] + s * (F[bf + sf] - G[b + 4 * st]) * inv_lam
             wt = G[b + 2 * st]
             wg = wt + s * (F[bf + 2 * sf] - 0.5 * wt * wt) * inv_lam
-            pg = (tube_pressure(np.sqrt(Ag + A_c[i]), r0[i], beta[i], 0.0)
+            pg = (tube_pressure(np.sqrt(Ag + A_c[i]), r_z[i], beta[i], 0.0)
                   if Ag + A_c[i] > 0.0 else pc[i])
             # outer difference per cell width, in the +x direction
             dp = 2.0 * s * (pc[i] - pg)
@@ -934,7 +934,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
             sp = 0.5 * z * (sP - sM)
             S[1, i] = 0.5 * (sP + sM)
             S[2, i] = _minmod(S[2, i], 2.0 * s * (U[2, i] - wg))
-        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r0[i], inv_beta[i])
+        aL, aR, sp = _face_areas(U[0, i], pc[i], sp, r_z[i], inv_beta[i])
         AF[0, i] = aL
         AF[1, i] = aR
         S[0, i] = sp
