@@ -684,7 +684,7 @@ def bits_speed(b):
 
 
 @jit
-def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, limiter, pc, zc, S,
+def reconstruct(U, law, catheter, cath_runs, rho, first, last, ends, inner5, limiter, pc, zc, S,
                 AF, wflags, gidx, sidx, G):
     """Cell pressures ``pc``, impedances ``zc = rho c``, limited slopes ``S``, face areas ``AF``.
 
@@ -698,9 +698,9 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
     the pressure is zero (the same values where ``p_ext = 0``; one array to
     read instead of two).  The wave speed is :func:`wave_speed_no_catheter` with
     ``k = beta (0.5 / rho)`` in one loop over all cells, then
-    :func:`wave_speed` in the cells ``cath_cells`` (those of ``catheter``:
-    ``A_c`` is zero elsewhere), whose ``k`` is zero in the first loop: their
-    speed there is ``|u|``, below their own.
+    :func:`wave_speed` in the runs ``cath_runs[k, 0] <= i < cath_runs[k, 1]``
+    of the cells of ``catheter`` (``A_c`` is zero elsewhere), whose ``k`` is
+    zero in the first loop: their speed there is ``|u|``, below their own.
 
     ``wflags[0]`` is set to whether any catheter velocity ``w`` is not zero;
     where all are, the slopes of ``w`` are zero (``wflags[1]`` records that
@@ -745,12 +745,11 @@ def reconstruct(U, law, catheter, cath_cells, rho, first, last, ends, inner5, li
         moving |= ww != 0.0
         pc[i] = tube_pressure(r, r_z[i], b, 0.0)
         zc[i] = rho * c
-    for e in range(cath_cells.size):
-        i = cath_cells[e]
-        c = wave_speed(A[i], beta[i], A_c[i], rho)
-        s = abs(u[i]) + c
-        top = max(top, speed_bits(max(s, abs(w[i])) if catheter[i] else s))
-        zc[i] = rho * c
+    for k in range(cath_runs.shape[0]):
+        for i in range(np.uint64(cath_runs[k, 0]), np.uint64(cath_runs[k, 1])):
+            c = wave_speed(A[i], beta[i], A_c[i], rho)
+            top = max(top, speed_bits(max(abs(u[i]) + c, abs(w[i]))))
+            zc[i] = rho * c
     lam = bits_speed(top)
     wflags[0] = moving
     # every cell 1 .. n-2 as if interior (the end cells are redone below); minmod and MC check

@@ -199,13 +199,18 @@ class CentralScheme:
         self._sidx = np.ascontiguousarray(np.hstack(sidx) if sidx else np.zeros((4, 0)),
                                           dtype=np.int64)
 
-    @staticmethod
-    def _taper_runs(lay: Layout) -> np.ndarray:
+    @classmethod
+    def _taper_runs(cls, lay: Layout) -> np.ndarray:
         """Runs ``[start, stop)`` of faces ``j | j+1`` inside a vessel where the tube law changes."""
         same = ((lay.A0[:-1] == lay.A0[1:]) & (lay.beta[:-1] == lay.beta[1:])
                 & (lay.A_c[:-1] == lay.A_c[1:]) & (lay.p_ext[:-1] == lay.p_ext[1:]))
         inside = lay.vessel_of_cell[:-1] == lay.vessel_of_cell[1:]
-        flag = np.concatenate([[False], ~same & inside, [False]]).astype(np.int8)
+        return cls._runs(~same & inside)
+
+    @staticmethod
+    def _runs(flags) -> np.ndarray:
+        """Runs ``[start, stop)`` of the indices where ``flags`` holds, shape ``(runs, 2)``."""
+        flag = np.concatenate([[False], np.asarray(flags, dtype=bool), [False]]).astype(np.int8)
         edges = np.flatnonzero(np.diff(flag))
         return np.ascontiguousarray(edges.reshape(-1, 2), dtype=np.int64)
 
@@ -358,7 +363,7 @@ class MUSCLScheme(CentralScheme):
         inv_beta = 1.0 / lay.beta
         self._muscl_law = np.stack([lay.sqrt_A0 - lay.p_ext * inv_beta, lay.beta, inv_beta,
                                     lay.A_c])
-        self._cath_cells = np.flatnonzero(lay.catheter).astype(np.int64)  # A_c = 0 elsewhere
+        self._cath_runs = self._runs(lay.catheter)  # A_c = 0 elsewhere
         # any w != 0; the w slopes, the w face fluxes may be non-zero (kernels.reconstruct)
         self._wflags = np.ones(3, dtype=np.int64)
         # cells i whose five cells i-2 .. i+2 lie in one vessel (mc-smooth)
@@ -392,7 +397,7 @@ class MUSCLScheme(CentralScheme):
         self._F0 = [np.empty_like(p.flux_A) for p in self._lumped]
         self._boundary = np.array(boundary, dtype=np.bool_)
         # the kernels' arguments after the state (and lam, dt, ...), looked up once
-        self._reconstruct_args = (self._muscl_law, lay.catheter, self._cath_cells, lay.rho,
+        self._reconstruct_args = (self._muscl_law, lay.catheter, self._cath_runs, lay.rho,
                                   self._first, self._last, self._ends, self._inner5,
                                   self.limiter, self._pc, self._zc, self._S, self._AF,
                                   self._wflags, self._gidx, self._sidx, self._G)
