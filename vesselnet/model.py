@@ -114,9 +114,9 @@ def wave_speed(A, beta, A_c, rho):
 def wave_speed_no_catheter(root, k):
     r""":func:`wave_speed` where there is no catheter (``A_c = 0``): :math:`c = \sqrt{k \sqrt{A}}` [length/time].
 
-    ``root = sqrt(A)`` [length] and ``k = beta / (2 rho)`` [length^2/time^2
-    per length, precomputed per cell]: ``A / sqrt(A) = sqrt(A)`` turns the
-    division of :func:`wave_speed` into a product (the same value to round-off).
+    ``root = sqrt(A)`` [length] and ``k = beta / (2 rho)`` [length/time^2]:
+    ``A / sqrt(A) = sqrt(A)`` turns the division of :func:`wave_speed` into a
+    product (the same value to round-off).
     """
     return np.sqrt(k * root)
 
