@@ -45,7 +45,7 @@ def suction_w5000():
 def small_network(order):
     """Every built-in node type but the tip and Neumann, taper, friction, a probe; CGS.
 
-    At order 2 the Windkessel is replaced by a resistance (no lumped state).
+    At order 2 (cfl 0.5) the same network, Windkessel included.
 
     inlet (inflow, sine) -a-> j1 (static, Bernoulli) -b-> j2 (total) -d-> j3 (static, mass)
     -d2-> resistance; j1 -c-> Windkessel; j1 -h-> pressure outlet; j2 -e-> reflection.
