@@ -69,13 +69,16 @@ def face_law(A0l, A0r, betal, betar, A_cl, A_cr, p_extl, p_extr):
 @jit
 def law_area_jump(pl, pr, A0, beta, A_c, p_ext):
     """Difference of the areas of the pressures ``pr`` and ``pl`` under one tube law."""
-    inv_beta = 1.0 / beta
-    return root_law_area_jump(pl, pr, 2.0 * (np.sqrt(A0) - p_ext * inv_beta), inv_beta)
+    return root_law_area_jump(pl, pr, 2.0 * root_at_pressure(0.0, np.sqrt(A0), beta, p_ext),
+                              1.0 / beta)
 
 
 @jit
 def root_law_area_jump(pl, pr, m, inv_beta):
-    """:func:`law_area_jump` with ``m = 2 (sqrt(A0) - p_ext / beta)`` and ``inv_beta = 1 / beta``.
+    """:func:`law_area_jump` with ``m = 2 r_z`` and ``inv_beta = 1 / beta``.
+
+    ``r_z = sqrt(A0) - p_ext / beta`` is the root ``sqrt(A + A_c)`` at zero pressure
+    (:func:`root_at_pressure` of 0).
 
     The areas are :func:`area_from_pressure`, ``r^2 - A_c`` with ``r = r0 +
     (p - p_ext) / beta``; their difference is written as ``(r_r - r_l) (r_r +
@@ -939,6 +942,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
         S[0, i] = sp
 
     gather_faces(U, pc, S, AF, rho, gidx, sidx, G)
+
 
 @jit
 def zero_slopes(cell, U, S, AF):

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import kernels
+from . import kernels, model
 from .errors import SimulationError
 from .layout import Layout
 from .nodes.base import EndTraces, traces_of
@@ -146,14 +146,14 @@ class CentralScheme:
         self._fix = self._taper_runs(lay)
         faces = np.concatenate([np.arange(a, b) for a, b in self._fix] + [np.zeros(0, int)])
         self._cflag[faces] |= kernels.TAPERED
-        # the tube law of those faces, rows 2 (sqrt(A0) - p_ext / beta), 1 / beta, by face (zero
-        # elsewhere; kernels.root_law_area_jump)
+        # the tube law of those faces, rows 2 r_z (r_z: the root at zero pressure), 1 / beta, by
+        # face (zero elsewhere; kernels.root_law_area_jump)
         a0, b0, _, e0 = kernels.face_law(lay.A0[faces], lay.A0[faces + 1], lay.beta[faces],
                                          lay.beta[faces + 1], lay.A_c[faces], lay.A_c[faces + 1],
                                          lay.p_ext[faces], lay.p_ext[faces + 1])
         self._fix_law = np.zeros((2, n))
+        self._fix_law[0, faces] = 2.0 * model.root_at_pressure(0.0, np.sqrt(a0), b0, e0)
         self._fix_law[1, faces] = 1.0 / b0
-        self._fix_law[0, faces] = 2.0 * (np.sqrt(a0) - e0 * self._fix_law[1, faces])
         # work arrays: pressure, physical flux v_u, area jumps across the tapered faces j | j+1
         self._p = np.empty(n)
         self._f1 = np.empty(n)
@@ -356,13 +356,12 @@ class MUSCLScheme(CentralScheme):
         self._zc = np.empty(n)
         self._S = np.zeros((3, n))
         self._AF = np.empty((2, n))
-        # the cells' tube law, rows sqrt(A0) - p_ext / beta (the root at zero pressure), beta,
+        # the cells' tube law, rows r_z = sqrt(A0) - p_ext / beta (the root at zero pressure), beta,
         # 1 / beta, A_c, and the cells whose wave speed needs the catheter area and |w|
         # (kernels.reconstruct)
         lay = layout
-        inv_beta = 1.0 / lay.beta
-        self._muscl_law = np.stack([lay.sqrt_A0 - lay.p_ext * inv_beta, lay.beta, inv_beta,
-                                    lay.A_c])
+        r_z = model.root_at_pressure(0.0, lay.sqrt_A0, lay.beta, lay.p_ext)
+        self._muscl_law = np.stack([r_z, lay.beta, 1.0 / lay.beta, lay.A_c])
         self._cath_runs = self._runs(lay.catheter)  # A_c = 0 elsewhere
         # any w != 0; the w slopes, the w face fluxes may be non-zero (kernels.reconstruct)
         self._wflags = np.ones(3, dtype=np.int64)
