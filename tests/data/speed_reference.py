@@ -32,14 +32,19 @@ def _vessel(name, frm, to, cells=20, radius=0.5, **extra):
     return v
 
 
-def suction_w5000():
-    """The paper's suction-w5000 (catheter tip, Neumann ends) at 40 cells per vessel."""
+def _paper(name, cells=40):
+    """The paper's network ``name`` with ``cells`` cells per vessel."""
     import yaml
 
-    data = yaml.safe_load((ROOT / "networks" / "paper" / "suction-w5000.yaml").read_text())
+    data = yaml.safe_load((ROOT / "networks" / "paper" / f"{name}.yaml").read_text())
     for v in data["vessels"]:
-        v["cells"] = 40
+        v["cells"] = cells
     return data
+
+
+def suction_w5000():
+    """The paper's suction-w5000 (catheter tip, Neumann ends) at 40 cells per vessel."""
+    return _paper("suction-w5000")
 
 
 def small_network(order):
@@ -90,13 +95,8 @@ def second_order(data, limiter="minmod"):
 
 
 def insertion():
-    """The paper's insertion-rc025 (the Riemann problem of a catheter's insertion) at 40 cells per vessel."""
-    import yaml
-
-    data = yaml.safe_load((ROOT / "networks" / "paper" / "insertion-rc025.yaml").read_text())
-    for v in data["vessels"]:
-        v["cells"] = 40
-    return data
+    """The paper's insertion-rc025 (the Riemann problem of a catheter's insertion) at 40 cells."""
+    return _paper("insertion-rc025")
 
 
 def cases():
