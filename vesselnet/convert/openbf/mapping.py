@@ -163,9 +163,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..errors import ConfigError, Problem
-from ..io.strict_yaml import format_path
-from .openbf_dialects import (DEFAULT_MAX_CYCLES, DIALECTS, INLET_CODES, OUTLET_CODES,
+from ...errors import ConfigError, Problem
+from ...io.strict_yaml import format_path
+from ..openbf_dialects import (DEFAULT_MAX_CYCLES, DIALECTS, INLET_CODES, OUTLET_CODES,
                               detect_dialect, periodic_from_tolerance, resolve_table)
 
 __all__ = [
@@ -283,7 +283,7 @@ def read_model(path) -> tuple[dict, dict]:
     ConfigError
         If the file cannot be read or is not valid YAML.
     """
-    from ..io.strict_yaml import load_located
+    from ...io.strict_yaml import load_located
 
     file = os.fspath(path)
     try:
@@ -1550,7 +1550,7 @@ def converged_cycles(path) -> int:
     return int(m.group(2)) + 1 if m.group(1) else int(m.group(3))
 
 
-_NETWORKS = Path(__file__).resolve().parents[2] / "networks"
+_NETWORKS = Path(__file__).resolve().parents[3] / "networks"
 
 
 def read_positions(path) -> dict[str, list[float]]:
@@ -1595,7 +1595,7 @@ def _default_reference_dir() -> Path:
     env = os.environ.get("VESSELNET_REFERENCE_DATA")
     if env:
         return Path(env)
-    repo = Path(__file__).resolve().parents[2]
+    repo = Path(__file__).resolve().parents[3]
     return repo / "reference-data"
 
 
@@ -1619,7 +1619,7 @@ def regenerate_shipped(reference_dir=None, networks_dir=None, *, only=None) -> l
     """
     ref = Path(reference_dir) if reference_dir is not None else _default_reference_dir()
     nets = (Path(networks_dir) if networks_dir is not None
-            else Path(__file__).resolve().parents[2] / "networks")
+            else Path(__file__).resolve().parents[3] / "networks")
     written = []
     for item in SHIPPED_NETWORKS:
         if only is not None and item.out not in only:

@@ -1,0 +1,3 @@
+from .mapping import _main
+
+raise SystemExit(_main())
