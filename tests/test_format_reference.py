@@ -17,6 +17,7 @@ import vesselnet
 from vesselnet.cli import main
 from vesselnet.errors import ConfigError
 from vesselnet.io import document
+from vesselnet.io import keys as io_keys
 from vesselnet.io.declarations import network_keys, undescribed
 from vesselnet.io.reference import REFERENCE_PATH, network_reference
 from vesselnet.io.schema import network_schema
@@ -35,9 +36,9 @@ def test_committed_reference_is_current():
 
 def test_reference_lists_every_declared_key_and_node_parameter():
     text = network_reference()
-    for section in (document._TOP_KEYS, document._VESSEL_KEYS, document._RUN_KEYS,
-                    document._BLOOD, document._SOLVER, document._WALL, document._CATHETER,
-                    document._INITIAL):
+    for section in (io_keys._TOP_KEYS, io_keys._VESSEL_KEYS, io_keys._RUN_KEYS,
+                    io_keys._BLOOD, io_keys._SOLVER, io_keys._WALL, io_keys._CATHETER,
+                    io_keys._INITIAL):
         for key in section:
             assert f"| `{key}` |" in text, key
     builtin = {k: v for k, v in vesselnet.node_types().items()
@@ -55,9 +56,9 @@ def test_reference_lists_every_declared_key_and_node_parameter():
 
 def test_every_key_has_a_declaration():
     # a key added to _TOP_KEYS, _VESSEL_KEYS or _RUN_KEYS needs a Param named _KEY in
-    # vesselnet/io/document.py, or a structured entry in vesselnet/io/declarations.py
+    # vesselnet/io/keys.py, or a structured entry in vesselnet/io/declarations.py
     assert undescribed() == []
-    assert [k.name for k in network_keys().keys] == list(document._TOP_KEYS)
+    assert [k.name for k in network_keys().keys] == list(io_keys._TOP_KEYS)
 
 
 def test_signal_keys_match_the_sine():

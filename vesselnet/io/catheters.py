@@ -193,14 +193,14 @@ def check_catheters(ck, value, out):
 
     Parameters
     ----------
-    ck : vesselnet.io.document._Checker
+    ck : vesselnet.io.checker._Checker
         Collects the problems (located ``file:line: path: problem; allowed``).
     value : list or None
         The raw ``catheters:`` value.
     out : dict
         The document validated so far (``vessels``, ``nodes``).
     """
-    from .document import _BAD, _hint, _is_list, _kind_name
+    from .checker import _BAD, _hint, _is_list, _kind_name
 
     path = ("catheters",)
     if value is None:
@@ -248,7 +248,7 @@ def _bad_any(entry, bad):
 
 def _route(ck, value, entry, p, by_name, no_vessels, _hint, _kind_name):
     """``(vessels, orientations, nodes)`` of the path, or ``_BAD``."""
-    from .document import _BAD
+    from .checker import _BAD
 
     pp = p + ("path",)
     if value is None:

@@ -1,6 +1,6 @@
 """The keys of a network file as data, gathered from their declarations.
 
-The checker (:mod:`vesselnet.io.document`) declares the values it accepts as
+The checker declares the values it accepts (:mod:`vesselnet.io.keys`) as
 :class:`~vesselnet.params.Param` objects, the node types declare their
 ``parameters`` (:mod:`vesselnet.nodes`) and the signal forms their keys
 (:data:`vesselnet.signals.SIGNAL_KEYS`).  :func:`network_keys` collects these
@@ -9,7 +9,7 @@ declarations into one tree of :class:`Key` objects; the format reference
 are both rendered from it, so neither can drift from what the checker accepts.
 
 A key of a section that the tree does not describe structurally (added to
-``_TOP_KEYS``, ``_VESSEL_KEYS`` or ``_RUN_KEYS`` of :mod:`vesselnet.io.document`)
+``_TOP_KEYS``, ``_VESSEL_KEYS`` or ``_RUN_KEYS`` of :mod:`vesselnet.io.keys`)
 is still listed: as its declaration ``_KEY`` (the key in upper case) when that
 is a ``Param``, else as free-form with the checker's description of it
 (:func:`undescribed` lists those, and a test asks for a declaration).
@@ -26,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from ..params import Param
-from . import document as _doc
+from . import keys as _doc  # the key declarations of the checker
 
 __all__ = ["Key", "network_keys", "node_classes", "node_common_keys", "undescribed"]
 
@@ -179,8 +179,8 @@ def node_classes() -> dict:
 def node_common_keys() -> tuple:
     """Keys every node takes besides ``type`` and its type's parameters.
 
-    A key the checker accepts at every node (``_Checker.node`` of
-    :mod:`vesselnet.io.document`) belongs here as a :class:`Key`, so that the
+    A key the checker accepts at every node (``_NetworkChecker.node`` of
+    :mod:`vesselnet.io.sections`) belongs here as a :class:`Key`, so that the
     reference and the schema show it.
     """
     return (Key("position", "where the node is drawn in network maps, [x, y] in the "

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ConfigError, Problem
-from ..io.document import _BAD, _Checker, _hint, _kind_name
+from ..io.checker import _BAD, _Checker, _hint, _kind_name
 from ..io.overrides import apply_overrides, resolve_key
 from ..io.strict_yaml import format_path, load_located
 from ..params import Param
