@@ -45,7 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ConfigError, Problem
+from ..errors import ConfigError, Problem
 
 __all__ = [
     "Signal",
