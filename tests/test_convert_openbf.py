@@ -508,3 +508,32 @@ def test_circle_of_willis_networks_have_every_node_placed(out):
     assert all(n.position is not None for n in net.nodes.values())
     xs = [n.position[0] for n in net.nodes.values()]
     assert min(xs) < 0 < max(xs)      # both sides of the body
+
+
+
+def test_module_entry_point_converts_a_model(tmp_path):
+    # `python -m vesselnet.convert.openbf MODEL -o OUT` (the package's __main__)
+    import subprocess
+    import sys
+
+    (tmp_path / "q.dat").write_text("0.0 1e-6\n0.5 2e-6\n1.0 1e-6\n")
+    model = tmp_path / "tube.yml"
+    model.write_text(
+        "project name: tube\nblood: {rho: 1060.0, mu: 0.004}\n"
+        "solver: {Ccfl: 0.9, cycles: 3, convergence tolerance: 1.0}\n"
+        "network:\n  - {label: a, sn: 1, tn: 2, L: 0.1, R0: 0.01, E: 4.0e5, h0: 1.0e-3,\n"
+        "     inlet: Q, inlet file: q.dat, inlet number: 1, outlet: reflection, Rt: 0.0}\n")
+    out = tmp_path / "out" / "tube.yaml"
+    env = {**os.environ, "PYTHONPATH": str(Path(vesselnet.__file__).resolve().parents[1])}
+
+    def main(*args):
+        return subprocess.run([sys.executable, "-m", "vesselnet.convert.openbf", *args],
+                              capture_output=True, text=True, env=env)
+
+    run = main(str(model), "-o", str(out))
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == f"wrote {out}"
+    assert out.read_text() == convert_file(model, tmp_path / "direct" / "tube.yaml").read_text()
+    assert (out.parent / "q.dat").exists()
+    bad = main(str(tmp_path / "missing.yml"), "-o", str(out))
+    assert bad.returncode == 2 and "cannot read the openBF model" in bad.stdout
