@@ -3,24 +3,38 @@
 The sweep: ``networks/boileau2015/ibif.yaml`` at one cardiac cycle (1.1 s), its
 first outlet's R1 varied over ``--members`` values (16 by default), one metric
 (the maximum pressure at the middle of the aorta).  Each worker count runs the
-same sweep in a fresh local cluster; the numba cache is warm (the first run
-fills it if needed).
+same sweep in a fresh local cluster; the numba cache is warm (a first,
+unreported run fills it if needed).  With ``--repeat N`` the worker counts
+take turns N times (1, 2, 1, 2, ...), so that a change of the machine's load
+falls on both, and the medians are printed at the end.
 
-Printed per worker count:
+Printed per run:
 
 - ``cluster``: starting the LocalCluster and its worker processes [s];
-- ``warm-up``: one step of the first member on one worker (kernels loaded
+- ``warm-up``: one step of the first member on each worker (kernels loaded
   from the disk cache, or compiled into it) [s];
 - ``members``: from the first submission to the last row [s], and the
   throughput [members/s] that the speed-up compares;
-- per member: ``load`` (reading and validating the network with its
-  overrides), ``simulate`` (the run's wall time, and its CPU time: CPU
-  much below wall means the worker waited for a core), ``other`` = ``members x workers / count - wall``
-  (scheduling, transfer, waiting) [ms].
+- per member [ms]: ``load`` (reading and validating the network with its
+  overrides), ``run`` (simulating and reducing to the metrics: the member's
+  wall time minus its load), ``CPU`` (the CPU time of the member's thread:
+  CPU much below wall means the worker waited for a core), and ``scheduling``
+  = members phase x workers / members - the member's wall time (the time a
+  worker is not running a member: the round trip to the scheduler, transfer
+  of the task and the row, waiting for a core);
+- the CPU account of the members phase, per member [ms], which the machine's
+  load does not change: ``members`` (the members' threads), ``dask in
+  workers`` (the workers' other threads: event loop, heartbeats, monitors),
+  ``client+scheduler`` (this process: the client, the scheduler, the
+  nannies), and the overhead as a share of the members' CPU;
+- the bytes shipped per member (the pickled task arguments and row).
+
+The ratio that issue 12 asks for is the last line: the median over the
+repeats of throughput(2 workers) / throughput(1 worker), with each ratio.
 
 Usage::
 
-    python bench/sweep.py [--members 16] [--cycles 1] [--workers 1 2]
+    python bench/sweep.py [--members 16] [--cycles 1] [--workers 1 2] [--repeat 3]
 """
 
 from __future__ import annotations
@@ -28,6 +42,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import pickle
 import subprocess
 import sys
 import tempfile
@@ -39,7 +54,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from vesselnet.sweep import read_journal, sweep  # noqa: E402
+from vesselnet.sweep import load_spec, read_journal, sweep  # noqa: E402
 
 IBIF = ROOT / "networks" / "boileau2015" / "ibif.yaml"
 
@@ -54,6 +69,14 @@ def spec(members: int, cycles: int) -> dict:
     }
 
 
+def shipped(members: int, cycles: int, rows) -> float:
+    """Mean bytes per member: the pickled task arguments there and the row back."""
+    s = load_spec(spec(members, cycles))
+    sizes = [len(pickle.dumps((m, str(s.network), s.member_overrides(m), s.metrics, None)))
+             + len(pickle.dumps(rows[m])) for m in rows]
+    return float(np.mean(sizes))
+
+
 def one(workers: int, members: int, cycles: int) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "sweep"
@@ -65,15 +88,33 @@ def one(workers: int, members: int, cycles: int) -> dict:
     assert set(frame["status"]) == {"ok"}, frame["error"].tolist()
     loop = info["timing"]["members"]
     wall = np.array([r["wall_time"] for r in rows.values()])
-    load = np.array([r.get("load_time", np.nan) for r in rows.values()])
-    sim = np.array([r.get("simulate_time", np.nan) for r in rows.values()])
-    cpu = np.array([r.get("simulate_cpu_time", np.nan) for r in rows.values()])
+    load = np.array([r["load_time"] for r in rows.values()])
+    cpu = np.array([r["cpu_time"] for r in rows.values()])
+    acc = info["cpu"]
+    worker_cpu = sum(acc["workers"].values()) if acc["workers"] else np.nan
+    ms = 1e3 / members
     return {"workers": workers, "total": total, "cluster": info.get("cluster_start", np.nan),
             "warm_up": info["timing"]["warm_up"], "loop": loop, "throughput": members / loop,
-            "load_ms": 1e3 * load.mean(), "simulate_ms": 1e3 * sim.mean(),
-            "simulate_median_ms": 1e3 * np.median(sim), "cpu_ms": 1e3 * cpu.mean(),
-            "other_ms": 1e3 * (loop * workers / members - wall.mean()),
-            "compiled": {w: k["compiled"] for w, k in info.get("kernels", {}).items()}}
+            "load_ms": 1e3 * load.mean(), "run_ms": 1e3 * (wall - load).mean(),
+            "cpu_ms": 1e3 * cpu.mean(),
+            "sched_ms": 1e3 * (loop * workers / members - wall.mean()),
+            "acc_members_ms": ms * acc["members"],
+            "acc_dask_ms": ms * (worker_cpu - acc["members"]),
+            "acc_client_ms": ms * acc["client"],
+            "overhead": (worker_cpu - acc["members"] + acc["client"]) / acc["members"],
+            "bytes": shipped(members, cycles, rows),
+            "compiled": [k["compiled"] for k in info.get("kernels", {}).values()]}
+
+
+def show(r: dict) -> str:
+    return (f"workers {r['workers']}: cluster {r['cluster']:.2f} s, warm-up {r['warm_up']:.2f} s, "
+            f"members {r['loop']:.2f} s ({r['throughput']:.2f} members/s)\n"
+            f"  per member: load {r['load_ms']:.1f} ms, run {r['run_ms']:.0f} ms (CPU "
+            f"{r['cpu_ms']:.0f}), scheduling {r['sched_ms']:.1f} ms; {r['bytes']:.0f} bytes "
+            f"shipped; kernels compiled per worker {r['compiled']}\n"
+            f"  CPU per member: members {r['acc_members_ms']:.0f} ms, dask in workers "
+            f"{r['acc_dask_ms']:.1f} ms, client+scheduler {r['acc_client_ms']:.1f} ms "
+            f"(overhead {100 * r['overhead']:.1f} % of the members' CPU)")
 
 
 def main(argv=None) -> int:
@@ -81,24 +122,33 @@ def main(argv=None) -> int:
     ap.add_argument("--members", type=int, default=16)
     ap.add_argument("--cycles", type=int, default=1)
     ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--repeat", type=int, default=1, help="rounds over the worker counts")
     args = ap.parse_args(argv)
     print(f"cores: {os.cpu_count()}; load before: {_uptime()}")
     print(f"sweep: {args.members} members of {IBIF.relative_to(ROOT)} at {args.cycles} "
-          "cycle(s)")
-    results = []
-    for w in args.workers:
-        r = one(w, args.members, args.cycles)
-        results.append(r)
-        print(f"workers {w}: cluster {r['cluster']:.2f} s, warm-up {r['warm_up']:.2f} s, "
-              f"members {r['loop']:.2f} s ({r['throughput']:.2f} members/s); per member: "
-              f"load {r['load_ms']:.0f} ms, simulate {r['simulate_ms']:.0f} ms (median "
-              f"{r['simulate_median_ms']:.0f}; CPU {r['cpu_ms']:.0f}), other {r['other_ms']:.0f} ms; kernels "
-              f"compiled per worker {list(r['compiled'].values())}", flush=True)
-    base = next((r for r in results if r["workers"] == 1), None)
-    for r in results:
-        if base is not None and r is not base:
-            print(f"throughput {r['workers']} workers / 1 worker: "
-                  f"{r['throughput'] / base['throughput']:.2f}x")
+          "cycle(s)", flush=True)
+    one(args.workers[0], 2, args.cycles)  # fills a cold numba cache; not reported
+    results: dict[int, list] = {w: [] for w in args.workers}
+    for k in range(args.repeat):
+        for w in args.workers:
+            r = one(w, args.members, args.cycles)
+            results[w].append(r)
+            print(f"[round {k + 1}, load {os.getloadavg()[0]:.2f}] {show(r)}", flush=True)
+    print("medians:")
+    keys = ("throughput", "load_ms", "run_ms", "cpu_ms", "sched_ms", "acc_members_ms",
+            "acc_dask_ms", "acc_client_ms", "overhead")
+    for w, rs in results.items():
+        med = {key: float(np.median([r[key] for r in rs])) for key in keys}
+        print(f"  workers {w}: {med['throughput']:.2f} members/s; per member: load "
+              f"{med['load_ms']:.1f} ms, run {med['run_ms']:.0f} ms (CPU {med['cpu_ms']:.0f}), "
+              f"scheduling {med['sched_ms']:.1f} ms; CPU overhead {100 * med['overhead']:.1f} %")
+    if 1 in results:
+        for w, rs in results.items():
+            if w == 1:
+                continue
+            ratios = [r["throughput"] / b["throughput"] for r, b in zip(rs, results[1])]
+            print(f"throughput {w} workers / 1 worker: median {np.median(ratios):.2f}x "
+                  f"(rounds: {', '.join(f'{x:.2f}' for x in ratios)})")
     print(f"load after: {_uptime()}")
     return 0
 

@@ -38,12 +38,26 @@ from ..errors import ConfigError, Problem
 from .spec import SweepSpec, load_spec
 
 __all__ = ["sweep", "SUMMARY", "JOURNAL", "SWEEP_JSON", "MEMBERS", "WORKER_ENV",
-           "read_journal"]
+           "WORKER_CONFIG", "read_journal"]
 
 SUMMARY, JOURNAL, SWEEP_JSON, MEMBERS = "summary.csv", "journal.jsonl", "sweep.json", "members"
 #: Environment of the local workers: one thread each (the parallelism is the workers).
 WORKER_ENV = {"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
               "OPENBLAS_NUM_THREADS": "1"}
+#: Dask settings of the local cluster's worker processes (and of its scheduler and nannies,
+#: in this process), against the CPU that distributed's periodic callbacks take from the members
+#: on a machine with as many workers as cores: an idle default worker takes 4-5 % of a core
+#: (its event loop wakes every 10 ms to sample the stacks for the dashboard's profile, every
+#: 20 ms to measure its own latency, every 100 ms to check its memory), 0.4-0.5 % with these.
+#: The heartbeats, the memory limit (a worker above 95 % of its share is restarted) and the
+#: retries are kept.
+WORKER_CONFIG = {
+    "distributed.worker.profile.enabled": False,            # no stack sampling every 10 ms
+    "distributed.admin.tick.interval": "1s",                 # event-loop latency check, 20 ms
+    "distributed.admin.system-monitor.interval": "5s",       # CPU/memory/network record, 500 ms
+    "distributed.admin.system-monitor.disk": False,          # and no disk counters
+    "distributed.worker.memory.monitor-interval": "1s",      # memory check, 100 ms
+}
 #: Value of ``format`` in ``sweep.json``.
 FORMAT = "vesselnet-sweep"
 #: The function a worker runs per member (tests replace it); ``None``: ``run_member``.
@@ -148,7 +162,7 @@ def _local_cluster(workers: int):
         dashboard = None
     # a member whose worker dies is retried once, then reported (KilledWorker); one task
     # at a time on a worker, so that only the member that was running counts as suspect
-    with dask.config.set({"distributed.scheduler.allowed-failures": 1,
+    with dask.config.set({**WORKER_CONFIG, "distributed.scheduler.allowed-failures": 1,
                           "distributed.scheduler.worker-saturation": 1.0}):
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                             env=dict(WORKER_ENV), dashboard_address=dashboard)
@@ -310,6 +324,7 @@ def _run(spec, client, todo, done, journal, out, count, progress, say, info, fut
                               key=f"vesselnet-warm-up-{k}-{os.getpid()}-{time.time_ns()}")
                 for k, a in enumerate(group)]
         client.gather(warm)
+    cpu0 = _cpu_times(client)
     t1 = time.perf_counter()
     token = f"{os.getpid()}-{time.time_ns()}"
     runner = _RUNNER or run_member
@@ -351,7 +366,34 @@ def _run(spec, client, todo, done, journal, out, count, progress, say, info, fut
         if bar is not None:
             bar.close()
         info["timing"] = {"warm_up": t1 - t0, "members": time.perf_counter() - t1}
+        info["cpu"] = _cpu_account(cpu0, _cpu_times(client),
+                                   [done[m] for m in futures.values() if m in done])
     try:
         info["kernels"] = client.run(kernel_cache_stats)
     except Exception as err:  # pragma: no cover - informative only
         say(f"warning: kernel cache statistics not collected: {err}")
+
+
+def _cpu_times(client):
+    """CPU time [s] of this process and of each worker process (``None`` if not reachable)."""
+    try:
+        workers = client.run(time.process_time)
+    except Exception:  # pragma: no cover - informative only
+        workers = None
+    return time.process_time(), workers
+
+
+def _cpu_account(before, after, rows) -> dict:
+    """Where the CPU went during the members phase [s]: an account that the load does not change.
+
+    ``members``: the members' own threads (the sum of the rows' ``cpu_time``);
+    ``workers``: the worker processes in all (the members and Dask's threads
+    of the workers that lived through the phase); ``client``: this process (the
+    client and, with a local cluster, its scheduler and nannies).
+    """
+    out = {"members": float(sum(r.get("cpu_time", 0.0) for r in rows
+                                if isinstance(r.get("cpu_time"), float))),
+           "client": after[0] - before[0], "workers": None}
+    if before[1] is not None and after[1] is not None:
+        out["workers"] = {w: after[1][w] - before[1][w] for w in after[1] if w in before[1]}
+    return out

@@ -62,18 +62,21 @@ def run_member(member: int, network_path, overrides: dict, metrics: dict,
     -------
     dict
         ``member``, ``status`` (``ok`` / ``failed``), ``error`` (empty if ok),
-        one value per metric (NaN if failed), ``wall_time`` [s] (all of the
-        member), and, as far as they were reached, ``load_time`` (reading
+        one value per metric (NaN if failed), ``wall_time`` and ``cpu_time``
+        [s] (all of the member: wall time, and CPU time of the thread that
+        ran it), and, as far as they were reached, ``load_time`` (reading
         and validating the network), ``simulate_time`` and
         ``simulate_cpu_time`` [s] (the run, compiling or loading the kernels
-        included; wall and CPU time of the process: on a busy machine the
-        wall time is larger).
+        included; wall time, and CPU time of the member's thread: on a busy
+        machine the wall time is larger).  The CPU times are those of the
+        member's own thread, not of the process, whose other threads (Dask's
+        event loop) work meanwhile.
     """
     from ..errors import ConfigError, SimulationError
     from ..simulation import simulate
     from .metrics import evaluate
 
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.thread_time()
     row = {"member": int(member), "status": "ok", "error": ""}
     values = {name: math.nan for name in metrics}
     result = None
@@ -82,11 +85,11 @@ def run_member(member: int, network_path, overrides: dict, metrics: dict,
         loaded = time.perf_counter()
         row["load_time"] = loaded - start
         out = None if save_dir is None else Path(save_dir)
-        cpu = time.process_time()
+        cpu = time.thread_time()
         try:
             result = simulate(net, output=None if out is None else out / "stream")
             row["simulate_time"] = time.perf_counter() - loaded
-            row["simulate_cpu_time"] = time.process_time() - cpu
+            row["simulate_cpu_time"] = time.thread_time() - cpu
         except SimulationError as err:
             if out is not None and err.result is not None:
                 from ..io.results import save_result
@@ -107,6 +110,7 @@ def run_member(member: int, network_path, overrides: dict, metrics: dict,
         row.update(status="failed", error=f"{type(err).__name__}: {_one_line(err)}")
     row.update(values)
     row["wall_time"] = time.perf_counter() - start
+    row["cpu_time"] = time.thread_time() - cpu_start
     return row
 
 
