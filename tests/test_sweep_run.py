@@ -100,6 +100,25 @@ def test_member_metrics_equal_vesselnet_run_bit_for_bit(client, tmp_path):
     assert all(s["loaded"] + s["compiled"] > 0 for s in kernels.values())
 
 
+def test_local_workers_are_quiet_and_the_cpu_is_accounted(client, tmp_path):
+    import dask
+
+    # the local cluster's workers run with WORKER_CONFIG: no stack sampling for the profile
+    config = client.run(lambda: {k: dask.config.get(k) for k in engine.WORKER_CONFIG})
+    assert list(config.values()) == [engine.WORKER_CONFIG] * 2
+    callbacks = client.run(lambda dask_worker: sorted(dask_worker.periodic_callbacks))
+    assert all("profile" not in c and "heartbeat" in c for c in callbacks.values())
+    vesselnet.sweep(small_sweep(), client=client, output=tmp_path / "sw")
+    rows = engine.read_journal(tmp_path / "sw")
+    for r in rows.values():  # the member's own thread: never more CPU than wall time
+        assert 0 < r["simulate_cpu_time"] <= r["cpu_time"] <= r["wall_time"] + 1e-3
+    cpu = json.loads((tmp_path / "sw" / "sweep.json").read_text())["cpu"]
+    assert cpu["members"] == pytest.approx(sum(r["cpu_time"] for r in rows.values()))
+    # the worker processes did the members' work and a little more (Dask's own threads)
+    assert len(cpu["workers"]) == 2 and sum(cpu["workers"].values()) >= cpu["members"] > 0
+    assert cpu["client"] >= 0
+
+
 def test_failing_members_are_rows_and_the_others_go_on(client, tmp_path):
     spec = small_sweep(parameters={RADIUS: [0.1, 0.6, 0.05]},
                        set={**SMALL, "run.probes": PROBES, "vessels.distal.length": 5.0})
