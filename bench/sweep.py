@@ -29,8 +29,12 @@ Printed per run:
   nannies), and the overhead as a share of the members' CPU;
 - the bytes shipped per member (the pickled task arguments and row).
 
-The ratio that issue 12 asks for is the last line: the median over the
-repeats of throughput(2 workers) / throughput(1 worker), with each ratio.
+The ratio that issue 12 asks for is the median over the repeats of
+throughput(2 workers) / throughput(1 worker), printed with each round's ratio;
+after it, the ratio that the CPU account allows on an idle machine: with
+``w`` workers on ``w`` cores each member costs its CPU plus the overhead,
+with one worker the overhead runs on the spare core.  On a busy machine the
+measured ratio falls below it (the workers wait for a core).
 
 Usage::
 
@@ -149,6 +153,14 @@ def main(argv=None) -> int:
             ratios = [r["throughput"] / b["throughput"] for r, b in zip(rs, results[1])]
             print(f"throughput {w} workers / 1 worker: median {np.median(ratios):.2f}x "
                   f"(rounds: {', '.join(f'{x:.2f}' for x in ratios)})")
+            # what the CPU account allows on an idle machine with >= w cores: w workers each
+            # pay a member's CPU plus the overhead; 1 worker leaves the overhead to a spare core
+            m1 = np.median([r["acc_members_ms"] for r in results[1]])
+            mw = np.median([r["acc_members_ms"] + r["acc_dask_ms"] + r["acc_client_ms"]
+                            for r in rs])
+            print(f"  from the CPU account (idle machine, {w} cores): at most {w * m1 / mw:.2f}x "
+                  f"= {w} x {m1:.0f} ms / {mw:.0f} ms (CPU per member, 1 worker: members; "
+                  f"{w} workers: members and overhead)")
     print(f"load after: {_uptime()}")
     return 0
 

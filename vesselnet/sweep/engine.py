@@ -3,7 +3,8 @@
 :func:`sweep` submits one task per member (:func:`vesselnet.sweep.member.run_member`)
 to a Dask cluster -- by default a ``LocalCluster`` of one single-threaded
 worker process per core, with numba's and the BLAS libraries' threads pinned
-to one -- and collects the rows as the members finish:
+to one and distributed's periodic callbacks thinned out (``WORKER_CONFIG``) --
+and collects the rows as the members finish:
 
 * every finished row is appended at once to ``DIR/journal.jsonl`` (one JSON
   object a line), so a sweep killed in any way keeps what it did;
@@ -20,7 +21,7 @@ Before the members, one worker runs a single step of the first member
 (:func:`vesselnet.sweep.member.warm_up`), which fills numba's on-disk cache if it
 is cold; then the other workers do the same at once, loading the compiled
 kernels from the cache instead of each compiling them.  ``sweep.json`` records per worker how many
-kernels it loaded and compiled.
+kernels it loaded and compiled, and where the CPU time of the members phase went (``cpu``).
 """
 
 from __future__ import annotations
