@@ -27,7 +27,9 @@ Printed per run:
   workers`` (the workers' other threads: event loop, heartbeats, monitors),
   ``client+scheduler`` (this process: the client, the scheduler, the
   nannies), and the overhead as a share of the members' CPU;
-- the bytes shipped per member (the pickled task arguments and row).
+- the bytes shipped per member (the pickled task arguments and row);
+- with ``--plain``, the same members in 1 and 2 plain processes without Dask
+  (static split, the kernels warm), with their ratio: what the machine allows.
 
 The ratio that issue 12 asks for is the median over the repeats of
 throughput(2 workers) / throughput(1 worker), printed with each round's ratio;
@@ -38,7 +40,7 @@ measured ratio falls below it (the workers wait for a core).
 
 Usage::
 
-    python bench/sweep.py [--members 16] [--cycles 1] [--workers 1 2] [--repeat 3]
+    python bench/sweep.py [--members 16] [--cycles 1] [--workers 1 2] [--repeat 3] [--plain]
 """
 
 from __future__ import annotations
@@ -110,6 +112,53 @@ def one(workers: int, members: int, cycles: int) -> dict:
             "compiled": [k["compiled"] for k in info.get("kernels", {}).values()]}
 
 
+def _plain_worker(k, workers, members, cycles, ready, go, out):
+    """One plain process of ``plain``: warm up, wait for the start, run members k, k+workers, ..."""
+    from vesselnet.sweep.member import run_member, warm_up
+
+    s = load_spec(spec(members, cycles))
+    net = str(s.network)
+    warm_up(net, s.member_overrides(0), s.metrics)
+    ready.wait()
+    go.wait()
+    for m in range(k, members, workers):
+        out.put(run_member(m, net, s.member_overrides(m), s.metrics))
+
+
+def plain(workers: int, members: int, cycles: int) -> dict:
+    """The same members in plain processes, without Dask: what the machine allows."""
+    import multiprocessing as mp
+
+    from vesselnet.sweep.engine import WORKER_ENV
+
+    ctx = mp.get_context("spawn")
+    ready, go, out = ctx.Barrier(workers + 1), ctx.Event(), ctx.Queue()
+    saved = {k: os.environ.get(k) for k in WORKER_ENV}
+    os.environ.update(WORKER_ENV)
+    try:
+        procs = [ctx.Process(target=_plain_worker, args=(k, workers, members, cycles, ready, go,
+                                                         out)) for k in range(workers)]
+        for pr in procs:
+            pr.start()
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+    ready.wait()
+    t0 = time.perf_counter()
+    go.set()
+    rows = [out.get() for _ in range(members)]
+    loop = time.perf_counter() - t0
+    for pr in procs:
+        pr.join()
+    assert all(r["status"] == "ok" for r in rows), [r["error"] for r in rows]
+    return {"workers": workers, "throughput": members / loop,
+            "wall_ms": 1e3 * np.mean([r["wall_time"] for r in rows]),
+            "cpu_ms": 1e3 * np.mean([r["cpu_time"] for r in rows])}
+
+
 def show(r: dict) -> str:
     return (f"workers {r['workers']}: cluster {r['cluster']:.2f} s, warm-up {r['warm_up']:.2f} s, "
             f"members {r['loop']:.2f} s ({r['throughput']:.2f} members/s)\n"
@@ -127,17 +176,26 @@ def main(argv=None) -> int:
     ap.add_argument("--cycles", type=int, default=1)
     ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--repeat", type=int, default=1, help="rounds over the worker counts")
+    ap.add_argument("--plain", action="store_true",
+                    help="also run the members in plain processes (no Dask) in each round")
     args = ap.parse_args(argv)
     print(f"cores: {os.cpu_count()}; load before: {_uptime()}")
     print(f"sweep: {args.members} members of {IBIF.relative_to(ROOT)} at {args.cycles} "
           "cycle(s)", flush=True)
     one(args.workers[0], 2, args.cycles)  # fills a cold numba cache; not reported
     results: dict[int, list] = {w: [] for w in args.workers}
+    plains: dict[int, list] = {w: [] for w in args.workers}
     for k in range(args.repeat):
         for w in args.workers:
             r = one(w, args.members, args.cycles)
             results[w].append(r)
             print(f"[round {k + 1}, load {os.getloadavg()[0]:.2f}] {show(r)}", flush=True)
+        for w in args.workers if args.plain else ():
+            r = plain(w, args.members, args.cycles)
+            plains[w].append(r)
+            print(f"[round {k + 1}, load {os.getloadavg()[0]:.2f}] plain processes {w} (no "
+                  f"Dask): {r['throughput']:.2f} members/s; per member: wall "
+                  f"{r['wall_ms']:.0f} ms, CPU {r['cpu_ms']:.0f} ms", flush=True)
     print("medians:")
     keys = ("throughput", "load_ms", "run_ms", "cpu_ms", "sched_ms", "acc_members_ms",
             "acc_dask_ms", "acc_client_ms", "overhead")
@@ -161,6 +219,12 @@ def main(argv=None) -> int:
             print(f"  from the CPU account (idle machine, {w} cores): at most {w * m1 / mw:.2f}x "
                   f"= {w} x {m1:.0f} ms / {mw:.0f} ms (CPU per member, 1 worker: members; "
                   f"{w} workers: members and overhead)")
+    if args.plain and 1 in plains:
+        for w, rs in plains.items():
+            if w != 1:
+                ratios = [r["throughput"] / b["throughput"] for r, b in zip(rs, plains[1])]
+                print(f"plain processes (no Dask), {w} / 1: median {np.median(ratios):.2f}x "
+                      f"(rounds: {', '.join(f'{x:.2f}' for x in ratios)})")
     print(f"load after: {_uptime()}")
     return 0
 
