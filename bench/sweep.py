@@ -113,7 +113,7 @@ def one(workers: int, members: int, cycles: int) -> dict:
 
 
 def _plain_worker(k, workers, members, cycles, ready, go, out):
-    """One plain process of ``plain``: warm up, wait for the start, run members k, k+workers, ..."""
+    """A plain process of ``plain``: warm up, wait for the start, run members k, k+workers, ..."""
     from vesselnet.sweep.member import run_member, warm_up
 
     s = load_spec(spec(members, cycles))

@@ -367,8 +367,8 @@ def _run(spec, client, todo, done, journal, out, count, progress, say, info, fut
         if bar is not None:
             bar.close()
         info["timing"] = {"warm_up": t1 - t0, "members": time.perf_counter() - t1}
-        info["cpu"] = _cpu_account(cpu0, _cpu_times(client),
-                                   [done[m] for m in futures.values() if m in done])
+    info["cpu"] = _cpu_account(cpu0, _cpu_times(client),
+                               [done[m] for m in futures.values() if m in done])
     try:
         info["kernels"] = client.run(kernel_cache_stats)
     except Exception as err:  # pragma: no cover - informative only
@@ -385,7 +385,7 @@ def _cpu_times(client):
 
 
 def _cpu_account(before, after, rows) -> dict:
-    """Where the CPU went during the members phase [s]: an account that the load does not change.
+    """Where the CPU went during the members phase [s]; unlike wall times, load changes it little.
 
     ``members``: the members' own threads (the sum of the rows' ``cpu_time``);
     ``workers``: the worker processes in all (the members and Dask's threads
