@@ -24,6 +24,7 @@ Usage::
     python examples/boileau_single_pulse.py                 # 10 m, 1 mm cells, both orders
     python examples/boileau_single_pulse.py --length 2.5    # the test's shortened vessel
     python examples/boileau_single_pulse.py --limiters mc-smooth,mc,minmod
+    python examples/boileau_single_pulse.py --orders 2 --stepping hancock
 """
 
 from __future__ import annotations
@@ -62,16 +63,22 @@ def stations(length=LENGTH):
 
 
 def network(length=LENGTH, dx=1e-3, viscous=False, order=2, limiter="minmod", cfl=None,
-            t_end=None):
-    """The benchmark as a vesselnet network; probes at the five stations."""
+            t_end=None, stepping=None):
+    """The benchmark as a vesselnet network; probes at the five stations.
+
+    ``stepping`` (order 2): ``heun`` (CFL 0.5) or ``hancock`` (CFL 0.9) unless ``cfl`` is given.
+    """
     cells = int(round(length / dx))
     vessel = {"name": "artery", "from": "inlet", "to": "outlet", "length": length,
               "radius": R0, "wall": {"beta": BETA}, "cells": cells}
     if viscous:
         vessel["friction"] = {"profile": ZETA}
-    solver = {"order": order, "cfl": cfl or (0.9 if order == 1 else 0.5)}
+    heun = order == 2 and stepping != "hancock"
+    solver = {"order": order, "cfl": cfl or (0.5 if heun else 0.9)}
     if order == 2:
         solver["limiter"] = limiter
+        if stepping:
+            solver["stepping"] = stepping
     t_end = t_end or 0.05 + length / C0 + 0.06
     return vesselnet.load_network({
         "name": f"boileau2015-single-pulse-{'viscous' if viscous else 'inviscid'}",
@@ -170,6 +177,8 @@ def main(argv=None):
     p.add_argument("--orders", default="1,2", help="orders to run, e.g. 2 or 1,2")
     p.add_argument("--limiters", default="mc-smooth",
                    help="limiters of the order-2 runs, e.g. mc-smooth,mc,minmod")
+    p.add_argument("--stepping", default="heun", help="time stepping of the order-2 runs: "
+                   "heun (CFL 0.5) or hancock (CFL 0.9)")
     args = p.parse_args(argv)
     print(f"c0 = {C0:.4f} m/s, Z0 = {Z0:.5g} Pa s/m^3, beta = {BETA:.6g} Pa/m, "
           f"kappa = {KAPPA:.4f} 1/s")
@@ -179,10 +188,12 @@ def main(argv=None):
     for viscous in (False, True):
         for order, limiter in runs:
             start = time.perf_counter()
-            net = network(args.length, args.dx, viscous, order, limiter or "minmod")
+            net = network(args.length, args.dx, viscous, order, limiter or "minmod",
+                          stepping=args.stepping if order == 2 else None)
             res = vesselnet.simulate(net)
             text, _ = report(res, viscous, f"{'viscous' if viscous else 'inviscid'}, order "
-                             f"{order}{' ' + limiter if limiter else ''}, "
+                             f"{order}{' ' + limiter if limiter else ''}"
+                             f"{' ' + args.stepping if order == 2 else ''}, "
                              f"dx = {args.dx * 1e3:g} mm, L = {args.length:g} m")
             print(text)
             print(f"({time.perf_counter() - start:.1f} s)\n", flush=True)

@@ -920,6 +920,21 @@ def gather_faces(U, pc, S, AF, rho, gidx, sidx, G):
 
 
 @jit
+def _ghost(G, F, b, st, bf, sf, s, inv_lam, p, r_z, beta, A_c):
+    """Ghost state ``(u, p, w)`` of a node end: ``q* = q + s (F - f(q)) / lam`` (:func:`limit_ends`).
+
+    From the trace at ``G[b + k st]`` and the node's fluxes at ``F[bf + k sf]``; its pressure by
+    the cell's tube law, or the cell's ``p`` where the ghost area is not positive.
+    """
+    Ag = G[b] + s * (F[bf] - G[b + 3 * st]) * inv_lam
+    ug = G[b + st] + s * (F[bf + sf] - G[b + 4 * st]) * inv_lam
+    wt = G[b + 2 * st]
+    wg = wt + s * (F[bf + 2 * sf] - 0.5 * wt * wt) * inv_lam
+    pg = tube_pressure(np.sqrt(Ag + A_c), r_z, beta, 0.0) if Ag + A_c > 0.0 else p
+    return ug, pg, wg
+
+
+@jit
 def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, law, rho, S, AF):
     """Limit the slope of the end cells ``which`` (entries of ``gidx``) against their ghost states.
 
@@ -964,12 +979,7 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
             S[1, i] = 0.0
             S[2, i] = 0.0
         else:
-            Ag = G[b] + s * (F[bf] - G[b + 3 * st]) * inv_lam
-            ug = G[b + st] + s * (F[bf + sf] - G[b + 4 * st]) * inv_lam
-            wt = G[b + 2 * st]
-            wg = wt + s * (F[bf + 2 * sf] - 0.5 * wt * wt) * inv_lam
-            pg = (tube_pressure(np.sqrt(Ag + A_c[i]), r_z[i], beta[i], 0.0)
-                  if Ag + A_c[i] > 0.0 else pc[i])
+            ug, pg, wg = _ghost(G, F, b, st, bf, sf, s, inv_lam, pc[i], r_z[i], beta[i], A_c[i])
             # outer difference per cell width, in the +x direction
             dp = 2.0 * s * (pc[i] - pg)
             du = 2.0 * s * (U[1, i] - ug)
@@ -1165,8 +1175,37 @@ def _predicted_pressure(A, A_c, r_z, beta):
     return tube_pressure(np.sqrt(max(A + A_c, 1e-300)), r_z, beta, 0.0)
 
 
+#: how far a predicted face may leave the range of its cell averages, in units of the smaller
+#: of the cell's two differences (:func:`hancock_predict`)
+CLIP_SLACK = 0.15
+
+
 @jit
-def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, QL, QR):
+def _clip(x, a, b, f, e):
+    """``x`` clipped to the range of ``a, b, f`` widened by ``e`` on either side."""
+    return min(max(x, min(min(a, b), f) - e), max(max(a, b), f) + e)
+
+
+@jit
+def _clip_face(A, u, p, Wp, Wm, Wpn, Wmn, Wpf, Wmf, eP, eM, iz, z, r_z, inv_beta, A_c):
+    """A predicted face ``(A, u, p)`` with ``W+- = u +- p/z`` clipped to the range of the cell's, the
+    neighbour's (``Wpn, Wmn``) and the unpredicted face's (``Wpf, Wmf``) values.
+
+    Where neither is clipped the face is returned unchanged; else its pressure and velocity from
+    the clipped ``W+-`` and its area from the pressure by the cell's tube law.
+    """
+    P = u + p * iz
+    M = u - p * iz
+    Pc = _clip(P, Wp, Wpn, Wpf, eP)
+    Mc = _clip(M, Wm, Wmn, Wmf, eM)
+    same = (Pc == P) & (Mc == M)
+    q = 0.5 * z * (Pc - Mc)
+    r = r_z + q * inv_beta
+    return (A if same else r * r - A_c), (u if same else 0.5 * (Pc + Mc)), (p if same else q)
+
+
+@jit
+def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, first, last, QL, QR):
     """Half-step predictor of every cell's left and right face values into ``QL, QR``.
 
     ``QL, QR`` have rows ``A, u, w, p``.  With the face values ``q_L, q_R`` of
@@ -1181,6 +1220,19 @@ def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, QL, QR):
     not positive, both faces of that cell take the cell average (first order
     there).
 
+    A face inside a vessel is then clipped, in ``W+- = u +- p/(rho c)`` (the
+    cell's impedance) and in ``w``, to the range of the two cell averages it
+    separates and of its unpredicted value: the predictor moves the face by
+    ``-nu s / 2`` (``nu`` the Courant number of a characteristic, ``s`` its
+    slope), which takes the downwind face of a steep limited slope past the
+    neighbour's average and lets the total variation grow at large Courant
+    numbers.  For linear advection the clipping is the Courant-number-aware
+    slope bound of the MUSCL-Hancock TVD region (Toro 2009, sec. 14.4);
+    for smooth flow the predicted faces lie inside the range and nothing is
+    clipped (the unpredicted value keeps the smooth extrema of
+    ``mc-smooth``).  Faces at vessel ends are not clipped here
+    (:func:`hancock_clip_ends`).
+
     Returns a bound of the speeds of the predicted faces for the relaxation
     speed of the step's fluxes: ``max(|u_f| + c, |w_f|)`` with ``c`` the
     cell's wave speed (``zc / rho`` from :func:`reconstruct`; the faces' own
@@ -1188,6 +1240,7 @@ def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, QL, QR):
     """
     r_z = law[0]
     beta = law[1]
+    inv_beta = law[2]
     A_c = law[3]
     inv_rho = 1.0 / rho
     Ac = U[0]  # row views: the loop indexes 1-D arrays and vectorises
@@ -1227,14 +1280,43 @@ def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, QL, QR):
         qL = _predicted_pressure(aL, A_c[i], r_z[i], beta[i])
         qR = _predicted_pressure(aR, A_c[i], r_z[i], beta[i])
         ok = (aL > 0.0) & (aR > 0.0)  # else the cell average (selects: the loop vectorises)
-        LA[i] = aL if ok else A
-        Lu[i] = vL if ok else u
-        Lw[i] = wl if ok else w
-        Lp[i] = qL if ok else p
-        RA[i] = aR if ok else A
-        Ru[i] = vR if ok else u
-        Rw[i] = wr if ok else w
-        Rp[i] = qR if ok else p
+        aL = aL if ok else A
+        vL = vL if ok else u
+        wl = wl if ok else w
+        qL = qL if ok else p
+        aR = aR if ok else A
+        vR = vR if ok else u
+        wr = wr if ok else w
+        qR = qR if ok else p
+        if i > 0 and i < n - 1:  # (cells 0 and n - 1 are vessel ends)
+            z = zc[i]
+            iz = 1.0 / z
+            Wp = u + p * iz
+            Wm = u - p * iz
+            fp = 0.5 * sp * iz
+            Pm = uc[i - 1] + pc[i - 1] * iz
+            Mm = uc[i - 1] - pc[i - 1] * iz
+            Pp = uc[i + 1] + pc[i + 1] * iz
+            Mp = uc[i + 1] - pc[i + 1] * iz
+            eP = CLIP_SLACK * min(abs(Wp - Pm), abs(Pp - Wp))
+            eM = CLIP_SLACK * min(abs(Wm - Mm), abs(Mp - Wm))
+            ew = CLIP_SLACK * min(abs(w - wc[i - 1]), abs(wc[i + 1] - w))
+            if not first[i]:
+                aL, vL, qL = _clip_face(aL, vL, qL, Wp, Wm, Pm, Mm, uL - fp, uL + fp, eP, eM,
+                                        iz, z, r_z[i], inv_beta[i], A_c[i])
+                wl = _clip(wl, w, wc[i - 1], w - 0.5 * sw, ew)
+            if not last[i]:
+                aR, vR, qR = _clip_face(aR, vR, qR, Wp, Wm, Pp, Mp, uR + fp, uR - fp, eP, eM,
+                                        iz, z, r_z[i], inv_beta[i], A_c[i])
+                wr = _clip(wr, w, wc[i + 1], w + 0.5 * sw, ew)
+        LA[i] = aL
+        Lu[i] = vL
+        Lw[i] = wl
+        Lp[i] = qL
+        RA[i] = aR
+        Ru[i] = vR
+        Rw[i] = wr
+        Rp[i] = qR
         c = zc[i] * inv_rho
         top = max(top, speed_bits(max(max(abs(vL), abs(vR)) + c, max(abs(wl), abs(wr)))))
     return bits_speed(top)
@@ -1271,6 +1353,88 @@ def hancock_faces(QL, QR, rho, lam, cflag, fix_law, moving, Fc):
     else:
         for j in range(m):
             Fc[2, j] = 0.0
+
+
+@jit
+def hancock_ghosts(U, lam, which, G, F, gidx, sidx, boundary, pc, zc, law, rho, GH):
+    """The ghost states of the node ends ``which`` in ``W+- = u +- p/(rho c)`` and ``w`` into ``GH``.
+
+    ``GH[:, q]`` (rows ``W+, W-, w``, and 1 in row 3 where set) from the traces ``G`` that
+    :func:`reconstruct` gathered and the fluxes ``F`` of the first node solve, as
+    :func:`limit_ends` takes them (:func:`_ghost`); ``W+-`` with the end cell's impedance.
+    Row 3 is 0 for the other ends and at a boundary with supercritical inflow (no limiting
+    there: :func:`limit_ends`).
+    """
+    r_z = law[0]
+    beta = law[1]
+    A_c = law[3]
+    inv_lam = 1.0 / lam
+    GH[3, :] = 0.0
+    for e in range(which.size):
+        q = which[e]
+        i = gidx[0, q]
+        s = sidx[3, q]
+        if boundary[q] and s * U[1, i] * rho >= zc[i]:
+            continue
+        ug, pg, wg = _ghost(G, F, gidx[1, q], gidx[2, q], sidx[1, q], sidx[2, q], s, inv_lam,
+                            pc[i], r_z[i], beta[i], A_c[i])
+        iz = 1.0 / zc[i]
+        GH[0, q] = ug + pg * iz
+        GH[1, q] = ug - pg * iz
+        GH[2, q] = wg
+        GH[3, q] = 1.0
+
+
+@jit
+def _clip_end(x, m, g, incoming):
+    """``x`` clipped to ``[m, g]`` (outgoing), or to ``[m, 2 g - m]`` (incoming) in either order."""
+    h = 2.0 * g - m if incoming else g
+    return min(max(x, min(m, h)), max(m, h))
+
+
+@jit
+def hancock_clip_ends(U, pc, zc, law, rho, GH, gidx, sidx, QL, QR):
+    """Clip the predicted end traces against the ghost states ``GH`` (:func:`hancock_ghosts`).
+
+    In ``W+- = u +- p/(rho c)`` and ``w``, per characteristic: one leaving the vessel through
+    the end (speed ``u -+ c``, ``w``, of the cell, pointing out of it) to the range of the
+    cell average and the ghost state, which it reaches only if the predictor carries the
+    trace past the node's solution -- the overshoot the node would be fed; one entering the
+    vessel, which the predictor moves past the ghost (it sits half a cell away) by design, to
+    the range of the average and the ghost's mirror ``2 q* - q_i``, one cell away, as an
+    interior face is clipped to its neighbour's average.  For smooth flow neither is
+    clipped.  Pressure and velocity from the clipped ``W+-``, the area from the pressure by
+    the cell's tube law; an end not clipped keeps its values.
+    """
+    r_z = law[0]
+    inv_beta = law[2]
+    A_c = law[3]
+    for q in range(gidx.shape[1]):
+        if GH[3, q] == 0.0:
+            continue
+        i = gidx[0, q]
+        s = sidx[3, q]  # +1 at a vessel start (its left face), -1 at its end
+        Q = QL if s > 0 else QR
+        z = zc[i]
+        iz = 1.0 / z
+        u = U[1, i]
+        c = z / rho
+        A = Q[0, i]
+        uf = Q[1, i]
+        pf = Q[3, i]
+        P = uf + pf * iz
+        M = uf - pf * iz
+        Pc = _clip_end(P, u + pc[i] * iz, GH[0, q], s * (u + c) > 0.0)
+        Mc = _clip_end(M, u - pc[i] * iz, GH[1, q], s * (u - c) > 0.0)
+        Q[2, i] = _clip_end(Q[2, i], U[2, i], GH[2, q], s * U[2, i] > 0.0)
+        if Pc != P or Mc != M:
+            pn = 0.5 * z * (Pc - Mc)
+            r = r_z[i] + pn * inv_beta[i]
+            A = r * r - A_c[i]
+            if A > 0.0:
+                Q[0, i] = A
+                Q[1, i] = 0.5 * (Pc + Mc)
+                Q[3, i] = pn
 
 
 @jit

@@ -560,13 +560,19 @@ class HancockScheme(MUSCLScheme):
         self._QR = np.empty((4, n))
         self._predict_args = (self._pc, self._zc, self._S, self._AF, self._muscl_law, layout.rho)
         self._gather_args = (layout.rho, self._gidx, self._sidx, self._G)
+        # the traces of the reconstruction (before the limiting replaces them) and the ghost
+        # states of the first node solve, which the predicted end traces are clipped against
+        self._G0 = np.empty_like(self._G)
+        self._GH = np.zeros((4, self._gidx.shape[1]))
 
     def _predicted_fluxes(self, U, lam, t, dt):
         """Reconstruct-and-limit done: predict, then the faces' and the nodes' mid-step fluxes."""
         lay = self.layout
         top = kernels.hancock_predict(U, *self._predict_args, dt, self.inv_dx, lay.K_R,
-                                      self._QL, self._QR)
+                                      self._first, self._last, self._QL, self._QR)
         lam2 = max(lam, top)
+        kernels.hancock_clip_ends(U, self._pc, self._zc, self._muscl_law, lay.rho, self._GH,
+                                  self._gidx, self._sidx, self._QL, self._QR)
         kernels.gather_predicted(self._QL, self._QR, *self._gather_args)
         moving = bool(self._wflags[0])  # with every w of U zero, every predicted face's w is zero
         kernels.hancock_faces(self._QL, self._QR, lay.rho, lam2, self._cflag, self._fix_law,
@@ -575,6 +581,18 @@ class HancockScheme(MUSCLScheme):
         for plan in self.plans:
             plan.fluxes(lam2, t_mid)
         return lam2, t_mid
+
+    def _limit(self, U, lam, t):
+        """The limiting of :class:`MUSCLScheme`, and the ghost states of its node solve."""
+        self._G0[...] = self._G
+        super()._limit(U, lam, t)
+        which = self._which
+        if not all(p.solved for p, _ in self._limit_plans):
+            which = np.concatenate([e for p, e in self._limit_plans if p.solved]
+                                   + [which[:0]])
+        kernels.hancock_ghosts(U, lam, which, self._G0, self._F, self._gidx, self._sidx,
+                               self._boundary, self._pc, self._zc, self._muscl_law,
+                               self.layout.rho, self._GH)
 
     def face_fluxes(self, U, lam, t, dt=None):
         """Mid-step fluxes of every cell's faces ``(FL, FR)`` for a step ``dt`` (inspection)."""
