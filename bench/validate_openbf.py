@@ -49,10 +49,12 @@ BEGIN, END = "<!-- BEGIN GENERATED: bench/validate_openbf.py -->", \
     "<!-- END GENERATED: bench/validate_openbf.py -->"
 
 
-def cache_name(case, order, limiter=None, cfl=None, refine=1):
-    """``<case>_o<order>`` for the validated setting, with ``_<limiter>_cfl<cfl>_x<refine>``
+def cache_name(case, order, limiter=None, cfl=None, refine=1, stepping=None):
+    """``<case>_o<order>`` for the validated setting, with ``_<stepping>_<limiter>_cfl<cfl>_x<refine>``
     for a variant."""
     name = f"{case}_o{order}"
+    if order != 1 and stepping is not None:
+        name += f"_{stepping}"
     if order != 1 and limiter is not None:
         name += f"_{limiter}"
     if cfl is not None:
@@ -63,20 +65,20 @@ def cache_name(case, order, limiter=None, cfl=None, refine=1):
 
 
 def run_all(cases, orders, cache: Path, reuse: bool, progress: bool, *, limiter=None, cfl=None,
-            refine=1, refs=None):
+            refine=1, refs=None, stepping=None):
     runs, refs = {}, dict(refs or {})
     for case in cases:
         if case not in refs:
             refs[case] = vo.load_reference(case)
         for order in orders:
-            path = cache / cache_name(case, order, limiter, cfl, refine)
+            path = cache / cache_name(case, order, limiter, cfl, refine, stepping)
             if reuse and path.exists():
                 runs[case, order] = vo.CaseRun.load(path)
                 print(f"{case:14s} order {order}: cached ({path})", flush=True)
                 continue
             t0 = time.perf_counter()
             run = vo.run_case(case, order, cfl=cfl, limiter=limiter, refine=refine,
-                              ref=refs[case], progress=progress)
+                              ref=refs[case], progress=progress, stepping=stepping)
             run.save(path)
             runs[case, order] = run
             print(f"{case:14s} order {order}: {run.cycles} cycles, {run.stats.get('steps', 0):.0f} "
@@ -125,17 +127,22 @@ def main(argv=None) -> int:
                     help="study: order-2 limiter instead of ORDER2's (implies --no-doc)")
     ap.add_argument("--cfl", type=float,
                     help="study: Courant number instead of the validated one (implies --no-doc)")
+    ap.add_argument("--stepping", choices=("heun", "hancock"),
+                    help="study: order-2 time stepping (hancock at CFL 0.9 unless --cfl; "
+                         "implies --no-doc)")
     ap.add_argument("--refine", type=int, default=1,
                     help="study: run on this many times openBF's cells (implies --no-doc)")
     ap.add_argument("--self-convergence", type=int, metavar="K", default=0,
                     help="also run on K times the cells and print the self-convergence table "
                          "(implies --no-doc)")
     args = ap.parse_args(argv)
-    variant = args.limiter is not None or args.cfl is not None or args.refine != 1
+    variant = (args.limiter is not None or args.cfl is not None or args.refine != 1
+               or args.stepping is not None)
     args.no_doc |= variant or args.self_convergence > 1
 
     runs, refs = run_all(args.cases, args.orders, args.cache, args.reuse, args.progress,
-                         limiter=args.limiter, cfl=args.cfl, refine=args.refine)
+                         limiter=args.limiter, cfl=args.cfl, refine=args.refine,
+                         stepping=args.stepping)
     summaries, errors = [], {}
     for case in args.cases:
         errors[case] = {}

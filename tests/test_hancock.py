@@ -1,12 +1,15 @@
 """The one-stage second-order scheme, ``solver: {order: 2, stepping: hancock}`` (MUSCL-Hancock).
 
 Measured at CFL 0.9 (docs/orders.md has the tables): observed orders on the smooth pulse of
-``test_second_order.py`` 1.89, 1.93, 1.98 (MC) and 1.99, 1.96, 1.97 (mc-smooth); through a
+``test_second_order.py`` 1.86, 1.90, 1.96 (MC) and 1.98, 1.92, 1.94 (mc-smooth); through a
 junction 1.98, 1.99, a bifurcation 1.99, 1.99, the catheter tip 2.06, 2.03 and a Windkessel
 1.84, 1.91 with its capacitor pressure 1.97, 1.99 (mc-smooth).  Riemann problems: L1 error
-0.21-0.41 of first order's (all limiters).  Total variation: grows by up to 7.9 % (MC) and
-6.8 % (minmod) at CFL 0.9, up to 4.2 % at 0.5 -- above the 2 % of MUSCL-Heun, which is why
-Heun stays the default.
+0.19-0.41 of first order's (all limiters).  Total variation, with the predicted faces clipped
+(:func:`vesselnet.kernels.hancock_predict`, :func:`vesselnet.kernels.hancock_clip_ends`): at
+most 1.8 % on the rarefactions and shocks at the total-pressure junction, the catheter tip and
+inside a vessel, but up to 4.2 % on the dam break and 7.6 % at a static Bernoulli junction
+(before the clipping: 8.3 %) -- above the 2 % of MUSCL-Heun, which is why Heun stays the
+default.
 """
 
 from __future__ import annotations
@@ -27,8 +30,12 @@ from vesselnet.scheme import HancockScheme
 from vesselnet.simulation import make_scheme
 
 HANCOCK = {"stepping": "hancock", "cfl": 0.9}
-#: the measured total-variation growth at CFL 0.9 is at most 7.9 %: a regression above this
-TV_MEASURED_BOUND = 0.10
+#: the issue's bound of the total-variation growth, met on the rarefactions and shocks except at a
+#: static Bernoulli junction (measured at most 1.8 %)
+TV_SLACK = riemann.TV_SLACK
+#: not met: the dam break (measured up to 4.2 %, mc-smooth) and a static Bernoulli junction (up
+#: to 7.6 %); a regression above these bounds
+TV_MEASURED_BOUND = {"dam-break": 0.05, "static-bernoulli": 0.08}
 
 
 def hancock(net, **solver):
@@ -79,7 +86,46 @@ def test_riemann_problems(problem, config):
     for limiter in riemann.RATIO:
         e2, tv = riemann.solve(problem, config, 200, 2, limiter, stepping="hancock")
         assert np.all(e2 <= 0.6 * e1), (limiter, e2 / e1)
-        assert np.all(tv <= 1.0 + TV_MEASURED_BOUND), (limiter, tv)
+        slack = max(TV_MEASURED_BOUND.get(problem, TV_SLACK),
+                    TV_MEASURED_BOUND.get(config, TV_SLACK))
+        assert np.all(tv <= 1.0 + slack), (limiter, tv)
+
+
+def test_predicted_faces_stay_between_the_cell_averages():
+    """At a discontinuity the predicted faces inside a vessel do not pass the neighbouring averages.
+
+    In ``W+- = u +- p/(rho c)``, up to the slack ``CLIP_SLACK`` of the smaller of the two
+    differences of the cell (zero at a step); without the clipping the MC slope carries the
+    downwind face of the step's cells about 0.9 of the jump past the neighbour's average.
+    """
+    from vesselnet import kernels
+
+    doc = _doc(order=2, stepping="hancock", limiter="mc")
+    net = vesselnet.load_network(doc)
+    lay = Layout(net)
+    scheme = make_scheme(lay, net.solver)
+    U = lay.initial_state()
+    U[0, :20] *= 1.3
+    U[1, :20] = 60.0
+    scheme.initialise(U)
+    lam = scheme._reconstruct(U)
+    dt = 0.9 * scheme.dx_min / lam
+    scheme._limit(U, lam, 0.0)
+    scheme._predicted_fluxes(U, lam, 0.0, dt)
+    z = scheme._zc
+    for sign in (1.0, -1.0):
+        W = U[1] + sign * scheme._pc / z
+        for Q, nb in ((scheme._QL, -1), (scheme._QR, 1)):
+            Wf = Q[1] + sign * Q[3] / z
+            i = np.arange(2, 38)
+            Wn = U[1, i + nb] + sign * scheme._pc[i + nb] / z[i]
+            Wi = U[1, i] + sign * scheme._pc[i] / z[i]
+            dm = np.abs(Wi - (U[1, i - 1] + sign * scheme._pc[i - 1] / z[i]))
+            dp = np.abs(U[1, i + 1] + sign * scheme._pc[i + 1] / z[i] - Wi)
+            e = kernels.CLIP_SLACK * np.minimum(dm, dp) + 1e-9 * np.abs(Wi)
+            assert np.all(Wf[i] <= np.maximum(Wi, Wn) + e), (sign, nb)
+            assert np.all(Wf[i] >= np.minimum(Wi, Wn) - e), (sign, nb)
+        assert np.ptp(W) > 1.0  # (a real step)
 
 
 def test_rest_stays_at_rest_across_a_taper():
