@@ -1205,7 +1205,32 @@ def _clip_face(A, u, p, Wp, Wm, Wpn, Wmn, Wpf, Wmf, eP, eM, iz, z, r_z, inv_beta
 
 
 @jit
-def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, first, last, QL, QR):
+def _predict_cell(A, u, w, p, sp, su, sw, AL, AR, r, hK, inv_rho, A_c, r_z, beta):
+    """A cell's predicted faces ``(A, u, w, p)`` left and right (:func:`hancock_predict`).
+
+    ``r = dt / (2 dx)``, ``hK = dt K_R / 2``; both faces the cell average where a predicted
+    area is not positive.
+    """
+    uL = u - 0.5 * su
+    uR = u + 0.5 * su
+    dA = r * (AR * uR - AL * uL)
+    du = r * (u * su + sp * inv_rho) + hK * u / A
+    dw = r * (w * sw)
+    aL = AL - dA
+    aR = AR - dA
+    vL = uL - du
+    vR = uR - du
+    wl = w - 0.5 * sw - dw
+    wr = w + 0.5 * sw - dw
+    qL = _predicted_pressure(aL, A_c, r_z, beta)
+    qR = _predicted_pressure(aR, A_c, r_z, beta)
+    ok = (aL > 0.0) & (aR > 0.0)  # else the cell average (selects: the loop vectorises)
+    return ((aL if ok else A), (vL if ok else u), (wl if ok else w), (qL if ok else p),
+            (aR if ok else A), (vR if ok else u), (wr if ok else w), (qR if ok else p))
+
+
+@jit
+def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, first, last, clip, QL, QR):
     """Half-step predictor of every cell's left and right face values into ``QL, QR``.
 
     ``QL, QR`` have rows ``A, u, w, p``.  With the face values ``q_L, q_R`` of
@@ -1231,7 +1256,10 @@ def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, first, last, QL
     for smooth flow the predicted faces lie inside the range and nothing is
     clipped (the unpredicted value keeps the smooth extrema of
     ``mc-smooth``).  Faces at vessel ends are not clipped here
-    (:func:`hancock_clip_ends`).
+    (:func:`hancock_clip_ends`).  Only with ``clip`` (MC and mc-smooth): a
+    minmod slope is at most the smaller difference, so its predicted faces
+    stay in the range for Courant numbers up to 1 (measured: the same total
+    variation without the clipping), and the loop is then a third as long.
 
     Returns a bound of the speeds of the predicted faces for the relaxation
     speed of the step's fluxes: ``max(|u_f| + c, |w_f|)`` with ``c`` the
@@ -1255,60 +1283,71 @@ def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, first, last, QL
     RA, Ru, Rw, Rp = QR[0], QR[1], QR[2], QR[3]
     n = U.shape[1]
     top = np.uint64(0)  # the largest speed_bits (a maximum that vectorises)
-    for i in range(n):
-        A = Ac[i]
+    if not clip:
+        for i in range(n):
+            aL, vL, wl, qL, aR, vR, wr, qR = _predict_cell(
+                Ac[i], uc[i], wc[i], pc[i], Sp[i], Su[i], Sw[i], AFL[i], AFR[i],
+                0.5 * dt * inv_dx[i], 0.5 * dt * K_R[i], inv_rho, A_c[i], r_z[i], beta[i])
+            LA[i] = aL
+            Lu[i] = vL
+            Lw[i] = wl
+            Lp[i] = qL
+            RA[i] = aR
+            Ru[i] = vR
+            Rw[i] = wr
+            Rp[i] = qR
+            c = zc[i] * inv_rho
+            top = max(top, speed_bits(max(max(abs(vL), abs(vR)) + c, max(abs(wl), abs(wr)))))
+        return bits_speed(top)
+    # cells 1 .. n-2 with their faces inside a vessel clipped, in one branch-free loop (selects);
+    # cells 0 and n - 1 (vessel ends) after it
+    for i in range(_ONE, np.uint64(max(n - 1, 1))):
         u = uc[i]
         w = wc[i]
         p = pc[i]
-        sp = Sp[i]
         su = Su[i]
         sw = Sw[i]
-        AL = AFL[i]
-        AR = AFR[i]
+        aL, vL, wl, qL, aR, vR, wr, qR = _predict_cell(
+            Ac[i], u, w, p, Sp[i], su, sw, AFL[i], AFR[i], 0.5 * dt * inv_dx[i],
+            0.5 * dt * K_R[i], inv_rho, A_c[i], r_z[i], beta[i])
+        z = zc[i]
+        iz = 1.0 / z
+        Wp = u + p * iz
+        Wm = u - p * iz
+        fp = 0.5 * Sp[i] * iz
         uL = u - 0.5 * su
         uR = u + 0.5 * su
-        r = 0.5 * dt * inv_dx[i]
-        dA = r * (AR * uR - AL * uL)
-        du = r * (u * su + sp * inv_rho) + 0.5 * dt * K_R[i] * u / A
-        dw = r * (w * sw)
-        aL = AL - dA
-        aR = AR - dA
-        vL = uL - du
-        vR = uR - du
-        wl = w - 0.5 * sw - dw
-        wr = w + 0.5 * sw - dw
-        qL = _predicted_pressure(aL, A_c[i], r_z[i], beta[i])
-        qR = _predicted_pressure(aR, A_c[i], r_z[i], beta[i])
-        ok = (aL > 0.0) & (aR > 0.0)  # else the cell average (selects: the loop vectorises)
-        aL = aL if ok else A
-        vL = vL if ok else u
-        wl = wl if ok else w
-        qL = qL if ok else p
-        aR = aR if ok else A
-        vR = vR if ok else u
-        wr = wr if ok else w
-        qR = qR if ok else p
-        if i > 0 and i < n - 1:  # (cells 0 and n - 1 are vessel ends)
-            z = zc[i]
-            iz = 1.0 / z
-            Wp = u + p * iz
-            Wm = u - p * iz
-            fp = 0.5 * sp * iz
-            Pm = uc[i - 1] + pc[i - 1] * iz
-            Mm = uc[i - 1] - pc[i - 1] * iz
-            Pp = uc[i + 1] + pc[i + 1] * iz
-            Mp = uc[i + 1] - pc[i + 1] * iz
-            eP = CLIP_SLACK * min(abs(Wp - Pm), abs(Pp - Wp))
-            eM = CLIP_SLACK * min(abs(Wm - Mm), abs(Mp - Wm))
-            ew = CLIP_SLACK * min(abs(w - wc[i - 1]), abs(wc[i + 1] - w))
-            if not first[i]:
-                aL, vL, qL = _clip_face(aL, vL, qL, Wp, Wm, Pm, Mm, uL - fp, uL + fp, eP, eM,
-                                        iz, z, r_z[i], inv_beta[i], A_c[i])
-                wl = _clip(wl, w, wc[i - 1], w - 0.5 * sw, ew)
-            if not last[i]:
-                aR, vR, qR = _clip_face(aR, vR, qR, Wp, Wm, Pp, Mp, uR + fp, uR - fp, eP, eM,
-                                        iz, z, r_z[i], inv_beta[i], A_c[i])
-                wr = _clip(wr, w, wc[i + 1], w + 0.5 * sw, ew)
+        Pm = uc[i - _ONE] + pc[i - _ONE] * iz
+        Mm = uc[i - _ONE] - pc[i - _ONE] * iz
+        Pp = uc[i + _ONE] + pc[i + _ONE] * iz
+        Mp = uc[i + _ONE] - pc[i + _ONE] * iz
+        eP = CLIP_SLACK * min(abs(Wp - Pm), abs(Pp - Wp))
+        eM = CLIP_SLACK * min(abs(Wm - Mm), abs(Mp - Wm))
+        ew = CLIP_SLACK * min(abs(w - wc[i - _ONE]), abs(wc[i + _ONE] - w))
+        fi = first[i]
+        la = last[i]
+        bL, xL, rL = _clip_face(aL, vL, qL, Wp, Wm, Pm, Mm, uL - fp, uL + fp, eP, eM,
+                                iz, z, r_z[i], inv_beta[i], A_c[i])
+        bR, xR, rR = _clip_face(aR, vR, qR, Wp, Wm, Pp, Mp, uR + fp, uR - fp, eP, eM,
+                                iz, z, r_z[i], inv_beta[i], A_c[i])
+        wl = wl if fi else _clip(wl, w, wc[i - _ONE], w - 0.5 * sw, ew)
+        wr = wr if la else _clip(wr, w, wc[i + _ONE], w + 0.5 * sw, ew)
+        vL = vL if fi else xL
+        vR = vR if la else xR
+        LA[i] = aL if fi else bL
+        Lu[i] = vL
+        Lw[i] = wl
+        Lp[i] = qL if fi else rL
+        RA[i] = aR if la else bR
+        Ru[i] = vR
+        Rw[i] = wr
+        Rp[i] = qR if la else rR
+        c = zc[i] * inv_rho
+        top = max(top, speed_bits(max(max(abs(vL), abs(vR)) + c, max(abs(wl), abs(wr)))))
+    for i in (0, n - 1):
+        aL, vL, wl, qL, aR, vR, wr, qR = _predict_cell(
+            Ac[i], uc[i], wc[i], pc[i], Sp[i], Su[i], Sw[i], AFL[i], AFR[i], 0.5 * dt * inv_dx[i],
+            0.5 * dt * K_R[i], inv_rho, A_c[i], r_z[i], beta[i])
         LA[i] = aL
         Lu[i] = vL
         Lw[i] = wl

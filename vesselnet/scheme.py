@@ -563,13 +563,14 @@ class HancockScheme(MUSCLScheme):
         # the traces of the reconstruction (before the limiting replaces them) and the ghost
         # states of the first node solve, which the predicted end traces are clipped against
         self._G0 = np.empty_like(self._G)
+        self._clip = self.limiter != self.LIMITERS["minmod"]  # (kernels.hancock_predict)
         self._GH = np.zeros((4, self._gidx.shape[1]))
 
     def _predicted_fluxes(self, U, lam, t, dt):
         """Reconstruct-and-limit done: predict, then the faces' and the nodes' mid-step fluxes."""
         lay = self.layout
         top = kernels.hancock_predict(U, *self._predict_args, dt, self.inv_dx, lay.K_R,
-                                      self._first, self._last, self._QL, self._QR)
+                                      self._first, self._last, self._clip, self._QL, self._QR)
         lam2 = max(lam, top)
         kernels.hancock_clip_ends(U, self._pc, self._zc, self._muscl_law, lay.rho, self._GH,
                                   self._gidx, self._sidx, self._QL, self._QR)
