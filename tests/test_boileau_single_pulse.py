@@ -98,6 +98,19 @@ def test_viscous_damping(runs):
     assert rows[-1][5] / a0_num < 0.86
 
 
+@pytest.mark.parametrize("viscous", [False, True], ids=["inviscid", "viscous"])
+def test_hancock_peaks_within_one_percent(viscous, record_property):
+    """The one-stage scheme (``stepping: hancock``, CFL 0.9, mc-smooth): measured at most 0.16 %
+    (inviscid) and 0.22 % (viscous) in time and amplitude."""
+    res = vesselnet.simulate(B.network(LENGTH, 1e-3, viscous, 2, "mc-smooth", stepping="hancock"))
+    assert res.stats["steps"] < 4000  # CFL 0.9: 3535 steps (Heun at CFL 0.5: about 6400)
+    worst = 0.0
+    for x, q, t_ref, t_num, a_ref, a_num in B.compare(res, viscous):
+        worst = max(worst, abs(t_num - t_ref) / t_ref, abs(a_num - a_ref) / a_ref)
+    record_property("worst", worst)
+    assert worst <= TOL, worst
+
+
 def test_first_order_misses_the_amplitude_at_one_millimetre():
     res = vesselnet.simulate(B.network(LENGTH, 1e-3, False, 1))
     x, q, t_ref, t_num, a_ref, a_num = [r for r in B.compare(res) if r[1] == "p"][-1]
