@@ -531,7 +531,11 @@ class HancockScheme(MUSCLScheme):
        values of every cell move by half a step with the cell's own physical
        fluxes, ``q^{n+1/2}_{L,R} = q_{L,R} - dt/(2 dx) (f(q_R) - f(q_L))``,
        plus half a step of the friction source; face pressures from the new
-       areas;
+       areas.  With MC and mc-smooth the faces inside a vessel are clipped to
+       the range of the neighbouring averages (in characteristic variables;
+       :func:`vesselnet.kernels.hancock_predict`), and the end traces of every
+       limiter against the ghost states of the first node solve
+       (:func:`vesselnet.kernels.hancock_clip_ends`);
     2. one central flux (17) between the predicted faces of neighbouring
        cells, with ``lam`` the larger of the step start's and the predicted
        faces' speed bound;
