@@ -1,9 +1,9 @@
 """The one-stage second-order scheme, ``solver: {order: 2, stepping: hancock}`` (MUSCL-Hancock).
 
 Measured at CFL 0.9 (docs/orders.md has the tables): observed orders on the smooth pulse of
-``test_second_order.py`` 1.86, 1.90, 1.96 (MC) and 1.98, 1.92, 1.94 (mc-smooth); through a
-junction 1.98, 1.99, a bifurcation 1.99, 1.99, the catheter tip 2.06, 2.03 and a Windkessel
-1.84, 1.91 with its capacitor pressure 1.97, 1.99 (mc-smooth).  Riemann problems: L1 error
+``test_second_order.py`` 1.86, 1.90, 1.96 (MC) and 1.98, 1.92, 1.94 (mc-smooth); at N = 200,
+400, 800 through a junction 1.89, the catheter tip 1.97 and a Windkessel 1.84 with its capacitor
+pressure 1.96 (mc-smooth; MC at the tip only 1.67, not asserted).  Riemann problems: L1 error
 0.19-0.41 of first order's (all limiters).  Total variation, with the predicted faces clipped
 (:func:`vesselnet.kernels.hancock_predict`, :func:`vesselnet.kernels.hancock_clip_ends`): at
 most 1.8 % on the rarefactions and shocks at the total-pressure junction, the catheter tip and
