@@ -1,5 +1,5 @@
 """Where the time of a step goes: each phase of ``CentralScheme.step`` (or, with ``--order 2``,
-``MUSCLScheme.step``) timed alone.
+``MUSCLScheme.step``; with ``--stepping hancock``, ``HancockScheme.step``) timed alone.
 
 For each network (default: ADAN56, the Circle of Willis, the paper's suction-w5000) the
 phases of a step are timed in a loop of real steps (10th percentile over ``--steps`` steps, so
@@ -22,9 +22,22 @@ cell, limited slopes, face areas), ``nodes`` (the first node solve on the extrap
 (:func:`~vesselnet.kernels.muscl_update`: the interior face fluxes, the update and, in the last
 stage, the mean with the step-start state), ``lumped state`` and the final copy into the state.
 
+MUSCL-Hancock (``--stepping hancock``, order 2, the scheme's own Courant number 0.9):
+``reconstruct``, ``limit`` (the first node solve on the extrapolated traces and
+:func:`~vesselnet.kernels.limit_ends`), ``lumped state to mid-step``, ``predict``
+(:func:`~vesselnet.kernels.hancock_predict`), ``gather + faces``
+(:func:`~vesselnet.kernels.gather_predicted`, :func:`~vesselnet.kernels.hancock_faces`),
+``nodes`` (the solve on the predicted traces), ``update``
+(:func:`~vesselnet.kernels.hancock_update`), ``lumped state`` (restore and the full step) and
+the copy into the state; ``save/restore lumped state`` is the copy of the lumped state at
+the step start (in the Heun table it counts to stage 1's nodes).
+
+Every table ends with ``step`` (the scheme's own ``step``, timed alone) and ``saving``.
+
 Usage::
 
     python bench/profile_step.py [NETWORK.yaml ...] [--steps 3000] [--order 2]
+                                 [--stepping heun|hancock]
 """
 
 from __future__ import annotations
@@ -46,15 +59,23 @@ DEFAULT = [ROOT / "networks" / "boileau2015" / "adan56.yaml",
            ROOT / "networks" / "paper" / "suction-w5000.yaml"]
 
 
-def warm_scheme(path: Path, order: int):
-    """``(layout, scheme, state, t)`` of the network at ``order`` after 50 steps.
+def warm_scheme(path: Path, order: int, stepping: str | None = None):
+    """``(layout, scheme, state, t)`` of the network at ``order`` (and ``stepping``) after 50 steps.
 
-    The network's Courant number where its order is ``order``, else the scheme's default.
+    The network's Courant number where its method is the one asked for, else the scheme's
+    default.
     """
     net = vesselnet.load_network(path)
-    if net.solver.get("order", 1) != order:
+    if order == 2 and stepping is None:
+        stepping = "heun"
+    if (net.solver.get("order", 1) != order
+            or (order == 2 and net.solver.get("stepping", "heun") != stepping)):
         net.solver.pop("cfl", None)
     net.solver["order"] = order
+    if order == 2:
+        net.solver["stepping"] = stepping
+    else:
+        net.solver.pop("stepping", None)
     lay = Layout(net)
     sch = make_scheme(lay, net.solver)
     U = lay.initial_state()
@@ -111,7 +132,7 @@ def profile(path: Path, steps: int) -> None:
 
 
 def profile_order2(path: Path, steps: int) -> None:
-    lay, sch, U, t = warm_scheme(path, 2)
+    lay, sch, U, t = warm_scheme(path, 2, "heun")
     clock = time.perf_counter_ns
     names = ["stage 1: reconstruct", "stage 1: nodes", "stage 1: faces + update",
              "lumped state", "stage 2: reconstruct", "stage 2: nodes",
@@ -170,14 +191,87 @@ def profile_order2(path: Path, steps: int) -> None:
         print(f"  {name:34s} {v:8.2f} us  {100 * v / step:5.1f} %")
 
 
+def profile_hancock(path: Path, steps: int) -> None:
+    lay, sch, U, t = warm_scheme(path, 2, "hancock")
+    clock = time.perf_counter_ns
+    names = ["reconstruct", "save/restore lumped state", "limit (first node solve)",
+             "lumped state to mid-step", "predict", "gather + faces", "nodes",
+             "update", "lumped state", "copy into the state", "step", "saving"]
+    rec = np.zeros((steps, len(names)))
+    stateful, saved = sch._lumped, sch._saved
+    for it in range(steps):
+        row = rec[it]
+        c = [clock()]
+        lam = sch._reconstruct(U)
+        c.append(clock())
+        dt = sch.cfl * sch.dx_min / lam
+        for p, old in zip(stateful, saved):
+            for k, v in p.condition.state.items():
+                old[k][...] = v
+        c.append(clock())
+        sch._limit(U, lam, t)
+        c.append(clock())
+        for p in stateful:
+            if not p.solved:
+                p.fluxes(lam, t)
+            p.condition.advance(p.traces(lam, t), p.flux_A, 0.5 * dt)
+        c.append(clock())
+        top = kernels.hancock_predict(U, *sch._predict_args, dt, sch.inv_dx, lay.K_R,
+                                      sch._QL, sch._QR)
+        lam2 = max(lam, top)
+        c.append(clock())
+        kernels.gather_predicted(sch._QL, sch._QR, *sch._gather_args)
+        kernels.hancock_faces(sch._QL, sch._QR, lay.rho, lam2, sch._cflag, sch._fix_law,
+                              bool(sch._wflags[0]), sch._Fc)
+        c.append(clock())
+        t_mid = t + 0.5 * dt
+        for plan in sch.plans:
+            plan.fluxes(lam2, t_mid)
+        c.append(clock())
+        kernels.hancock_update(U, dt, sch._U1, sch._QL, sch._QR, sch._first, sch._last,
+                               sch._ends, sch.inv_dx, lay.K_R, sch._sidx, sch._F, sch._Fc,
+                               sch._FLm, sch._FRm)
+        c.append(clock())
+        sch._restore(stateful, saved)
+        for p in stateful:
+            p.condition.advance(p.traces(lam2, t_mid), p.flux_A, dt)
+        c.append(clock())
+        U[...] = sch._U1
+        c.append(clock())
+        row[:10] = np.diff(c)
+        t += dt
+        a = clock()
+        dt, _ = sch.step(U, t, np.inf)
+        row[10] = clock() - a
+        t += dt
+        a = clock()
+        U.copy()
+        row[11] = clock() - a
+    us = np.percentile(rec, 10, axis=0) / 1000
+    step = us[10]
+    limiter = {v: k for k, v in sch.LIMITERS.items()}[sch.limiter]
+    print(f"\n{path.relative_to(ROOT)} (order 2, hancock, {limiter}, cfl {sch.cfl:g}): "
+          f"{lay.size} cells, {len(sch.plans)} node batches; step {step:.1f} us = "
+          f"{lay.size / step * 1e6:.3g} cell updates/s")
+    for name, v in zip(names, us):
+        print(f"  {name:34s} {v:8.2f} us  {100 * v / step:5.1f} %")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("networks", nargs="*", type=Path, default=DEFAULT)
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--order", type=int, choices=(1, 2), default=1)
+    ap.add_argument("--stepping", choices=("heun", "hancock"), default=None,
+                    help="the second-order time stepping (implies --order 2; default heun)")
     args = ap.parse_args(argv)
     for path in args.networks:
-        (profile if args.order == 1 else profile_order2)(path.resolve(), args.steps)
+        if args.stepping == "hancock":
+            profile_hancock(path.resolve(), args.steps)
+        elif args.order == 2 or args.stepping == "heun":
+            profile_order2(path.resolve(), args.steps)
+        else:
+            profile(path.resolve(), args.steps)
 
 
 if __name__ == "__main__":

@@ -47,8 +47,8 @@ import numpy as np
 from ..kernels import catheter_passthrough, jit
 from ..model import area_from_pressure, pressure
 from ..params import Param
-from ..signals import Constant
 from .base import EndTraces, NodeCondition, register, traces_of
+from .columns import SignalColumns
 
 __all__ = ["Inflow", "PressureInlet", "Reflection", "Windkessel", "Resistance",
            "riemann_integral", "bernoulli_velocity", "capacitor_advance"]
@@ -311,29 +311,19 @@ class _Boundary(NodeCondition):
     def __init__(self, names, params, ends):
         super().__init__(names, params, ends)
         self._kp = np.zeros((len(self.names), self._columns))
-        self._signals = []  # (column, list of Signal) evaluated every step
-        self._signal_time = None  # the time of the signal values in _kp
+        self._signals = SignalColumns(self._kp)  # the signal entries of _kp, once per time
         self._initialised = False
 
     def _closure_column(self, col):
         self._kp[:, col] = [c == "mass" for c in self.params["closure"]]
 
     def _signal_column(self, col, name):
-        sigs = list(self.params[name])
-        if all(isinstance(sg, Constant) for sg in sigs):
-            self._kp[:, col] = [sg.value for sg in sigs]
-        else:
-            self._signals.append((col, sigs))
+        self._signals.add(col, range(len(self.names)), self.params[name])
 
     def kernel_params(self, t):
         # signals are functions of time only: the second-order scheme solves a batch twice
-        # per stage at one time, so each time is evaluated once
-        if self._signals and t != self._signal_time:
-            for col, sigs in self._signals:
-                for i, sg in enumerate(sigs):
-                    self._kp[i, col] = sg(t)
-            self._signal_time = t
-        return self._kp
+        # per stage at one time, so each time is evaluated once (SignalColumns.at)
+        return self._signals.at(t)
 
     def initialise(self, tr: EndTraces) -> None:
         """Take reference / lumped state from the traces of the initial state, once.
@@ -538,6 +528,8 @@ class Windkessel(_Boundary):
         super().__init__(names, params, ends)
         self._kp[:, 0] = self.params["R1"]
         self._closure_column(2)
+        # the capacitor pressures are the kernel's column P (a view): kernel_params copies nothing
+        self.state["pressure"] = self._kp[:, 1]
         self._R2 = np.array(self.params["R2"], dtype=float)
         self._tau = self._R2 * np.array(self.params["C"], dtype=float)
         self._p_out = np.array(self.params["p_out"], dtype=float)
@@ -551,7 +543,6 @@ class Windkessel(_Boundary):
         P[~self._given] = tr.p[~self._given, 0]
 
     def kernel_params(self, t):
-        self._kp[:, 1] = self.state["pressure"]
         return self._kp
 
     def advance(self, tr, F_A, dt):

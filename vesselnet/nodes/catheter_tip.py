@@ -45,6 +45,7 @@ from ..model import pressure
 from ..params import Param
 from ..signals import Constant
 from .base import EndInfo, NodeCondition, register
+from .columns import SignalColumns
 from .lumen import BLASIUS, LAMINAR, blasius_constants, lumen_step
 
 __all__ = ["CatheterTip", "tip_coupling", "tip_coupling_w", "initial_catheter_velocity",
@@ -361,8 +362,7 @@ class CatheterTip(NodeCondition):
         self.device = [suction_device({k: v[i] for k, v in self.params.items()})
                        for i in range(n)]
         self._kp = np.zeros((n, 4))
-        self._signals = []  # (column, node indices, signals) evaluated every step
-        self._signal_time = None
+        self._signals = SignalColumns(self._kp)  # the signal entries of _kp, once per time
         self._set_signal(VELOCITY, W_R, self.params.get("velocity", none))
         self._set_signal(FLOW, Q_C, self.params.get("flow", none))
         self._pump = np.array([i for i, d in enumerate(self.device) if d == "pump_pressure"],
@@ -393,11 +393,7 @@ class CatheterTip(NodeCondition):
         if not idx:
             return
         self._kp[idx, MODE] = mode
-        const = [i for i in idx if isinstance(sigs[i], Constant)]
-        self._kp[const, col] = [sigs[i].value for i in const]
-        varying = [i for i in idx if not isinstance(sigs[i], Constant)]
-        if varying:
-            self._signals.append((col, varying, [sigs[i] for i in varying]))
+        self._signals.add(col, idx, [sigs[i] for i in idx])
 
     def attach(self, layout, cell):
         """Take the blood's viscosity and the catheter areas; start ``Q_c`` at ``t = 0``."""
@@ -433,11 +429,7 @@ class CatheterTip(NodeCondition):
     def kernel_params(self, t):
         # signals are functions of time only: evaluate each time once (the second-order
         # scheme solves a batch twice per stage at one time)
-        if self._signals and t != self._signal_time:
-            for col, idx, sigs in self._signals:
-                for i, sg in zip(idx, sigs):
-                    self._kp[i, col] = sg(t)
-            self._signal_time = t
+        self._signals.at(t)
         if self._pump.size:
             _pump_flows(self._kp, self.state["Q_c"], self._pump)
         return self._kp

@@ -248,10 +248,7 @@ class Clot(_Boundary):
         self._darcy = [r is None for r in self.params["resistance"]]
         self._resistance = [Constant(-1.0) if r is None else r
                             for r in self.params["resistance"]]
-        if all(isinstance(r, Constant) for r in self._resistance):
-            self._kp[:, 0] = [r.value for r in self._resistance]
-        else:
-            self._signals.append((0, self._resistance))
+        self._signals.add(0, range(len(self.names)), self._resistance)
 
     @classmethod
     def check_network(cls, node, network):
