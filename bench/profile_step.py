@@ -139,7 +139,7 @@ def profile_order2(path: Path, steps: int) -> None:
              "stage 2: faces + update (+ mean)", "lumped state", "copy into the state",
              "step", "saving"]
     rec = np.zeros((steps, len(names)))
-    stateful, saved, F0 = sch._lumped, sch._saved, sch._F0
+    stateful, F0 = sch._lumped, sch._F0
     U1, U2 = sch._U1, sch._U2
     for it in range(steps):
         row = rec[it]
@@ -147,9 +147,7 @@ def profile_order2(path: Path, steps: int) -> None:
         lam = sch._reconstruct(U)
         c.append(clock())
         dt = sch.cfl * sch.dx_min / lam
-        for p, old in zip(stateful, saved):
-            for k, v in p.condition.state.items():
-                old[k][...] = v
+        sch._save_lumped()
         sch._node_fluxes(U, lam, t)
         c.append(clock())
         sch._update(U, lam, dt, U1, None)
@@ -164,7 +162,7 @@ def profile_order2(path: Path, steps: int) -> None:
         c.append(clock())
         sch._update(U1, lam2, dt, U2, U)
         c.append(clock())
-        sch._restore(stateful, saved)
+        sch._restore_lumped()
         for p, F in zip(stateful, F0):
             F += p.flux_A
             F *= 0.5
@@ -198,16 +196,14 @@ def profile_hancock(path: Path, steps: int) -> None:
              "lumped state to mid-step", "predict", "gather + faces", "nodes",
              "update", "lumped state", "copy into the state", "step", "saving"]
     rec = np.zeros((steps, len(names)))
-    stateful, saved = sch._lumped, sch._saved
+    stateful = sch._lumped
     for it in range(steps):
         row = rec[it]
         c = [clock()]
         lam = sch._reconstruct(U)
         c.append(clock())
         dt = sch.cfl * sch.dx_min / lam
-        for p, old in zip(stateful, saved):
-            for k, v in p.condition.state.items():
-                old[k][...] = v
+        sch._save_lumped()
         c.append(clock())
         sch._limit(U, lam, t)
         c.append(clock())
@@ -232,7 +228,7 @@ def profile_hancock(path: Path, steps: int) -> None:
                                sch._ends, sch.inv_dx, lay.K_R, sch._sidx, sch._F, sch._Fc,
                                sch._FLm, sch._FRm)
         c.append(clock())
-        sch._restore(stateful, saved)
+        sch._restore_lumped()
         for p in stateful:
             p.condition.advance(p.traces(lam2, t_mid), p.flux_A, dt)
         c.append(clock())

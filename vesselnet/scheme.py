@@ -80,6 +80,9 @@ class _BatchPlan:
         self._kernel_params = self.condition.kernel_params
         self._args = (g, law, self.orientation, self.static["catheter"])
         self._rho = lay.rho
+        # the kernel's arguments before (lam, out) when its parameters are one array at every
+        # time (NodeCondition.fixed_params), after the first call
+        self._fixed = None
 
     def traces(self, lam, t) -> EndTraces:
         """The batch's :class:`EndTraces` (views of ``g``; one object, re-used with ``lam, t``)."""
@@ -94,13 +97,20 @@ class _BatchPlan:
         ``out`` (shape ``(3, nodes, ends)``) unpacks as ``F_A, F_u, H = plan.fluxes(lam, t)``.
         """
         out = self.out
-        if self._called:
-            bad, _ = self._kernel(*self._args, self._kernel_params(t), self._rho, lam, out)
+        fixed = self._fixed
+        if fixed is not None:
+            bad, _ = self._kernel(*fixed, lam, out)
             if bad >= 0:  # again through kernel_call, which raises naming the node
+                self.condition.kernel_call(self.g, self.static, lam, t, out)
+        elif self._called:
+            bad, _ = self._kernel(*self._args, self._kernel_params(t), self._rho, lam, out)
+            if bad >= 0:
                 self.condition.kernel_call(self.g, self.static, lam, t, out)
         elif self.compiled:
             self.condition.kernel_call(self.g, self.static, lam, t, out)
             self._called = True
+            if self.condition.fixed_params:
+                self._fixed = (*self._args, self._kernel_params(t), self._rho)
         else:  # user-defined condition in plain Python (allocates; the slower path)
             for row, x in zip(out, self.condition.fluxes(self.traces(lam, t))):
                 np.copyto(row, x)
@@ -383,6 +393,7 @@ class MUSCLScheme(CentralScheme):
         q = 0
         for plan in self.plans:
             m = plan.cell.size
+            plan.solved = False  # by the last _limit (which never solves a Neumann batch)
             if not isinstance(plan.condition, Neumann):
                 self._limit_plans.append((plan, np.arange(q, q + m)))
                 which.append(np.arange(q, q + m))
@@ -393,6 +404,9 @@ class MUSCLScheme(CentralScheme):
         # lumped node state: its step-start copy and the first stage's end fluxes
         self._lumped = [p for p in self.plans if p.stateful]
         self._saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in self._lumped]
+        # (live, step-start copy) of every lumped state array, for _save_lumped/_restore_lumped
+        self._state_pairs = [(v, old[k]) for p, old in zip(self._lumped, self._saved)
+                             for k, v in p.condition.state.items()]
         self._F0 = [np.empty_like(p.flux_A) for p in self._lumped]
         self._boundary = np.array(boundary, dtype=np.bool_)
         # the kernels' arguments after the state (and lam, dt, ...), looked up once
@@ -416,14 +430,13 @@ class MUSCLScheme(CentralScheme):
 
         The first solve, on the extrapolated traces (gathered by reconstruct), gives the ghost
         states; :func:`kernels.limit_ends` limits the slopes and gathers the limited traces.
-        ``plan.solved`` records which batches that solve reached.
+        ``plan.solved`` records which batches that solve reached (never the Neumann ones).
         """
-        for plan in self.plans:
-            plan.solved = False
         if not self._limit_plans:
             return
         which = self._which
         for plan, entries in self._limit_plans:
+            plan.solved = False
             try:
                 plan.fluxes(lam, t)
                 plan.solved = True
@@ -478,10 +491,8 @@ class MUSCLScheme(CentralScheme):
             self._raise_state(U, t, "non-finite state")
         moving = bool(self._wflags[0])  # a catheter velocity of U is not zero
         dt = min(self.cfl * self.dx_min / lam, dt_max)
-        stateful, saved, F0 = self._lumped, self._saved, self._F0
-        for p, old in zip(stateful, saved):
-            for k, v in p.condition.state.items():
-                old[k][...] = v
+        stateful, F0 = self._lumped, self._F0
+        self._save_lumped()
         U1, U2 = self._U1, self._U2
         try:
             # stage 1: predictor U1 = U + dt L(U, t)
@@ -497,10 +508,10 @@ class MUSCLScheme(CentralScheme):
                 raise SimulationError(err.message, where=err.where, time=t,
                                       cell=err.cell) from err
         except BaseException:
-            self._restore(stateful, saved)
+            self._restore_lumped()
             raise
         # lumped node state: from the step start, with the mean end flux of the two stages
-        self._restore(stateful, saved)
+        self._restore_lumped()
         for p, F in zip(stateful, F0):
             F += p.flux_A
             F *= 0.5
@@ -512,11 +523,15 @@ class MUSCLScheme(CentralScheme):
         U[...] = U2
         return dt, lam
 
-    @staticmethod
-    def _restore(plans, saved):
-        for p, old in zip(plans, saved):
-            for k, v in old.items():
-                p.condition.state[k][...] = v
+    def _save_lumped(self):
+        """Copy the lumped node state of the step start (in place)."""
+        for live, old in self._state_pairs:
+            old[...] = live
+
+    def _restore_lumped(self):
+        """Put the lumped node state back to the step start's copy."""
+        for live, old in self._state_pairs:
+            live[...] = old
 
 
 class HancockScheme(MUSCLScheme):
@@ -592,10 +607,8 @@ class HancockScheme(MUSCLScheme):
         if not (lam > 0.0 and lam < _INF):
             self._raise_state(U, t, "non-finite state")
         dt = min(self.cfl * self.dx_min / lam, dt_max)
-        stateful, saved = self._lumped, self._saved
-        for p, old in zip(stateful, saved):
-            for k, v in p.condition.state.items():
-                old[k][...] = v
+        stateful = self._lumped
+        self._save_lumped()
         try:
             self._limit(U, lam, t)
             # lumped node state at mid-step for the predicted solve (the midpoint rule): half a
@@ -606,13 +619,13 @@ class HancockScheme(MUSCLScheme):
                 p.condition.advance(p.traces(lam, t), p.flux_A, 0.5 * dt)
             lam2, t_mid = self._predicted_fluxes(U, lam, t, dt)
         except BaseException:
-            self._restore(stateful, saved)
+            self._restore_lumped()
             raise
         lay = self.layout
         bad = kernels.hancock_update(U, dt, self._U1, self._QL, self._QR, self._first,
                                      self._last, self._ends, self.inv_dx, lay.K_R, self._sidx,
                                      self._F, self._Fc, self._FLm, self._FRm)
-        self._restore(stateful, saved)
+        self._restore_lumped()
         if bad != -1:
             self._raise_state(self._U1, t, "")
         # the full step from the step-start state with the mid-step end fluxes

@@ -259,6 +259,16 @@ class NodeCondition:
         """
         return self._no_params
 
+    @property
+    def fixed_params(self) -> bool:
+        """Whether :meth:`kernel_params` returns one array at every time, changed only in place.
+
+        Then the scheme looks the array up once, after the first call, instead of calling
+        :meth:`kernel_params` at every solve.  True where :meth:`kernel_params` is not
+        overridden; a subclass that overrides it may declare ``fixed_params = True``.
+        """
+        return type(self).kernel_params is NodeCondition.kernel_params
+
     def kernel_call(self, g, static, lam, t, out=None):
         """Run the compiled ``kernel`` on gathered traces; raise on failure.
 

@@ -325,6 +325,11 @@ class _Boundary(NodeCondition):
         # per stage at one time, so each time is evaluated once (SignalColumns.at)
         return self._signals.at(t)
 
+    @property
+    def fixed_params(self) -> bool:
+        """No signal varies (numbers and lumped state live in the one table ``_kp``)."""
+        return not self._signals and type(self).kernel_params is _Boundary.kernel_params
+
     def initialise(self, tr: EndTraces) -> None:
         """Take reference / lumped state from the traces of the initial state, once.
 
@@ -541,9 +546,6 @@ class Windkessel(_Boundary):
         """Start ``P_c`` at the end's initial pressure where ``initial_pressure`` is not given."""
         P = self.state["pressure"]
         P[~self._given] = tr.p[~self._given, 0]
-
-    def kernel_params(self, t):
-        return self._kp
 
     def advance(self, tr, F_A, dt):
         """Exact capacitor update over ``dt`` with the step's outflow ``Q = -s F_A`` frozen."""

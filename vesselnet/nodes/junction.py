@@ -264,5 +264,7 @@ class Junction(NodeCondition):
         self._params = np.array([[tot or c == "mass", tot]
                                  for c, tot in zip(self.params["closure"], total)], dtype=float)
 
+    fixed_params = True  # kernel_params returns the one array _params
+
     def kernel_params(self, t):
         return self._params
