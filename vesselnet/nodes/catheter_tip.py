@@ -434,6 +434,11 @@ class CatheterTip(NodeCondition):
             _pump_flows(self._kp, self.state["Q_c"], self._pump)
         return self._kp
 
+    @property
+    def fixed_params(self) -> bool:
+        """No signal varies and no pump sets its flow: ``kernel_params`` only returns ``_kp``."""
+        return not self._signals and not self._pump.size
+
     def advance(self, tr, F_A, dt):
         """The volume the step removed; the pump's lumen flow over ``dt``.
 
