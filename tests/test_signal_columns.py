@@ -129,6 +129,13 @@ def test_windkessel_capacitor_pressure_is_its_kernel_column():
     assert kp[:, 1].tolist() == [7.0, 9.0]
     wk.state["pressure"][:] = [1.0, 2.0]
     assert wk.kernel_params(0.5) is kp and kp[:, 1].tolist() == [1.0, 2.0]
+    import copy
+    import pickle
+
+    for twin in (pickle.loads(pickle.dumps(wk)), copy.deepcopy(wk)):  # the link survives
+        twin.state["pressure"][:] = [3.0, 4.0]
+        assert twin.kernel_params(0.0)[:, 1].tolist() == [3.0, 4.0]
+    assert kp[:, 1].tolist() == [1.0, 2.0]
 
 
 @pytest.mark.parametrize("stepping", [None, "heun", "hancock"])

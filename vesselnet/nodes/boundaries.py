@@ -542,6 +542,12 @@ class Windkessel(_Boundary):
         self.state["pressure"][:] = [0.0 if p is None else p
                                      for p in self.params["initial_pressure"]]
 
+    def __setstate__(self, state):
+        # a pickled view comes back as an array of its own: make it the kernel column again
+        self.__dict__.update(state)
+        self._kp[:, 1] = self.state["pressure"]
+        self.state["pressure"] = self._kp[:, 1]
+
     def _initialise(self, tr):
         """Start ``P_c`` at the end's initial pressure where ``initial_pressure`` is not given."""
         P = self.state["pressure"]
