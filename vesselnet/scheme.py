@@ -523,12 +523,6 @@ class MUSCLScheme(CentralScheme):
         U[...] = U2
         return dt, lam
 
-    @staticmethod
-    def _restore(plans, saved):
-        for p, old in zip(plans, saved):
-            for k, v in old.items():
-                p.condition.state[k][...] = v
-
     def _save_lumped(self):
         """Copy the lumped node state of the step start (in place)."""
         for live, old in self._state_pairs:
