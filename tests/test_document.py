@@ -153,7 +153,8 @@ def test_valid_file_loads_and_is_normalised(tmp_path):
                           "tip": {"type": "catheter-tip", "params": dict.fromkeys(
                               CatheterTip.parameters)},  # no suction: every device None
                           "outlet": {"type": "neumann", "params": {}}}
-    assert d["solver"] == {"order": 1, "cfl": 0.9, "limiter": "minmod", "stepping": None}
+    assert d["solver"] == {"order": 1, "cfl": 0.9, "limiter": "minmod", "stepping": None,
+                           "relaxation": "global"}
     assert d["run"] == {"t_end": 0.1, "save_at": [0.0, 0.05, 0.1],
                         "probes": [{"vessel": "distal", "position": 5.0}],
                         "probe_interval": None, "cycles": None, "period": None,

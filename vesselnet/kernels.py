@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from llvmlite import ir
 from numba import njit, types
-from numba.extending import intrinsic
+from numba.extending import intrinsic, overload
 
 from . import model
 from ._cache import enable_caching
@@ -44,6 +44,36 @@ area_from_pressure = jit(model.area_from_pressure)
 tube_pressure = jit(model.tube_pressure)
 root_at_pressure = jit(model.root_at_pressure)
 energy_flux = jit(model.energy_flux)
+
+
+def node_speed(lam, j):
+    """The relaxation speed of node (or face, or end) ``j``.
+
+    ``lam`` is one speed for all (a number: ``solver: {relaxation: global}``) or
+    one per node, face or end (an array, ``relaxation: local``; a column
+    ``(nodes, 1)`` too, as :class:`~vesselnet.nodes.base.EndTraces` holds it).
+    Compiled, the number case is ``lam`` itself: the global scheme's code and
+    results are unchanged.
+    """
+    if np.ndim(lam) == 0:
+        return lam
+    lam = np.asarray(lam)
+    return lam[j] if lam.ndim == 1 else lam[j, 0]
+
+
+@overload(node_speed)
+def _node_speed(lam, j):
+    if isinstance(lam, types.Number):
+        return lambda lam, j: lam
+    if isinstance(lam, types.Array) and lam.ndim == 1:
+        return lambda lam, j: lam[j]
+    if isinstance(lam, types.Array) and lam.ndim == 2:
+        return lambda lam, j: lam[j, 0]
+    return None
+
+
+#: the speed of face ``j | j+1`` of an interior-face array (or the global number)
+face_speed = node_speed
 
 
 @jit
@@ -273,6 +303,113 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
 
 
 @jit
+def local_faces(s, cflag, inv_dx, gidx, end_node, lamF, lamN, lamE):
+    """Face, node and end speeds from the cell speeds ``s``; the largest ``lam_i / dx_i``.
+
+    An interior face ``i | i+1`` gets ``lamF[i] = max(s[i], s[i+1])`` (a face
+    between two vessels a meaningless value: node fluxes replace it); the node
+    of end ``q`` (cell ``gidx[0, q]``, node ``end_node[q]`` of the flat node list)
+    the largest ``s`` of its ends' cells, ``lamN``, and each end its node's
+    speed, ``lamE[q]``.  A cell's speed ``lam_i`` is the larger of its two
+    faces' (the node's at a vessel end): the stable step is ``dt = cfl /
+    max_i(lam_i / dx_i)``, and that maximum is returned.
+    """
+    n = s.size
+    top = np.uint64(0)  # the largest speed_bits (a maximum that vectorises)
+    for i in range(n - 1):
+        f = max(s[i], s[i + 1])
+        lamF[i] = f
+        inside = (cflag[i] & LAST) == 0  # face i | i+1 inside a vessel
+        top = max(top, speed_bits(f * max(inv_dx[i], inv_dx[i + 1]) if inside else 0.0))
+    lamF[n - 1] = s[n - 1]
+    lamN[:] = 0.0
+    for q in range(end_node.size):
+        k = end_node[q]
+        lamN[k] = max(lamN[k], s[gidx[0, q]])
+    for q in range(end_node.size):
+        e = lamN[end_node[q]]
+        lamE[q] = e
+        top = max(top, speed_bits(e * inv_dx[gidx[0, q]]))
+    return bits_speed(top)
+
+
+@jit
+def local_speeds(U, beta, A_c, catheter, rho, cflag, inv_dx, gidx, end_node, keep, s, lamF, lamN,
+                 lamE):
+    """Face-local relaxation speeds (``solver: {relaxation: local}``); the largest ``lam_i / dx_i``.
+
+    ``s[i] = max(|u| + c, |w|)`` of every cell (``|w|`` only where ``catheter``;
+    with ``keep``, the larger of that and the ``s[i]`` passed in: the second
+    stage of Heun's method), then :func:`local_faces`.  NaN if a state is NaN or
+    a speed is not positive.
+    """
+    n = U.shape[1]
+    A = U[0]
+    u = U[1]
+    w = U[2]
+    top = np.uint64(0)
+    for i in range(n):
+        ww = abs(w[i]) if catheter[i] else 0.0
+        si = max(abs(u[i]) + wave_speed(A[i], beta[i], A_c[i], rho), ww)
+        if keep:
+            si = max(si, s[i])
+        top = max(top, speed_bits(si))
+        s[i] = si
+    rate = local_faces(s, cflag, inv_dx, gidx, end_node, lamF, lamN, lamE)
+    return rate if bits_speed(top) < np.inf else np.nan
+
+
+@jit
+def interior_local(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, old, gidx, G, s):
+    """:func:`interior_fluxes` with every cell's speed ``s = max(|u| + c, |w|)`` stored.
+
+    The same pressures, fluxes, area jumps, state copy and traces; instead of the
+    one global speed, each cell's (``relaxation: local``; then :func:`local_faces`).
+    Returns the largest, NaN if a state is NaN or a speed not positive.
+    """
+    n = U.shape[1]
+    A = U[0]
+    u = U[1]
+    w = U[2]
+    r0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
+    A_old = old[0]
+    u_old = old[1]
+    moving = False
+    top = np.uint64(0)  # the largest speed_bits
+    for i in range(n):
+        a = A[i]
+        v = u[i]
+        ww = w[i]
+        r = np.sqrt(a + A_c[i])
+        pi = tube_pressure(r, r0[i], beta[i], p_ext[i])
+        si = max(abs(v) + np.sqrt(beta[i] * a / (2.0 * rho * r)), abs(ww) if catheter[i] else 0.0)
+        top = max(top, speed_bits(si))
+        moving |= ww != 0.0
+        p[i] = pi
+        f1[i] = energy_flux(v, pi, rho)
+        s[i] = si
+        A_old[i] = a
+        u_old[i] = v
+    flags[1] = moving
+    m0 = fix_law[0]
+    b0 = fix_law[1]
+    for k in range(fix.shape[0]):
+        for i in range(np.uint64(fix[k, 0]), np.uint64(fix[k, 1])):
+            D[i] = root_law_area_jump(p[i], p[i + _ONE], m0[i], b0[i])
+    for q in range(gidx.shape[1]):
+        i = gidx[0, q]
+        b = gidx[1, q]
+        st = gidx[2, q]
+        G[b] = A[i]
+        G[b + st] = u[i]
+        G[b + 2 * st] = w[i]
+        G[b + 3 * st] = A[i] * u[i]
+        G[b + 4 * st] = f1[i]
+        G[b + 5 * st] = p[i]
+    return bits_speed(top)
+
+
+@jit
 def central_flux(fl, fr, dq, h):
     """The central (relaxation-limit) flux (17), ``(fl + fr)/2 - h dq`` with ``h = lam/2``.
 
@@ -351,11 +488,11 @@ def central_fluxes(U, f1, D, cflag, lam, FL, FR):
     ``FIRST | LAST | TAPERED``; the faces between two vessels get a
     meaningless value (overwritten by the node fluxes).
     """
-    h = 0.5 * lam
     A = U[0]
     u = U[1]
     w = U[2]
     for i in range(U.shape[1] - 1):
+        h = 0.5 * face_speed(lam, i)
         FR[0, i] = central_flux(A[i] * u[i], A[i + 1] * u[i + 1],
                                 _jump(cflag[i], D[i], A[i], A[i + 1]), h)
         FR[1, i] = central_flux(f1[i], f1[i + 1], u[i + 1] - u[i], h)
@@ -394,7 +531,6 @@ def advance_cells(U, lam, dt, f1, D, cflag, cellpar, flags, ends, sidx, F, faces
     the sign of zero) nor copied to ``old``.
     """
     n = U.shape[1]
-    h = 0.5 * lam
     moving = flags[1] != 0
     if not moving:  # a node may drive the catheter velocity: a non-zero flux H of an end
         for q in range(sidx.shape[1]):
@@ -416,6 +552,8 @@ def advance_cells(U, lam, dt, f1, D, cflag, cellpar, flags, ends, sidx, F, faces
     # to a node (among them 0 and n-1) get their node fluxes below
     for i in range(1, n - 1):
         r = dt * inv_dx[i]
+        hl = 0.5 * face_speed(lam, i - 1)
+        h = 0.5 * face_speed(lam, i)
         a0 = Ao[i - 1]
         a1 = Ao[i]
         a2 = Ao[i + 1]
@@ -423,9 +561,9 @@ def advance_cells(U, lam, dt, f1, D, cflag, cellpar, flags, ends, sidx, F, faces
         v1 = uo[i]
         v2 = uo[i + 1]
         an = conservative(a1, central_flux(a0 * v0, a1 * v1, _jump(cflag[i - 1], D[i - 1], a0, a1),
-                                           h),
+                                           hl),
                           central_flux(a1 * v1, a2 * v2, _jump(cflag[i], D[i], a1, a2), h), r)
-        vn = friction(conservative(v1, central_flux(f1[i - 1], f1[i], v1 - v0, h),
+        vn = friction(conservative(v1, central_flux(f1[i - 1], f1[i], v1 - v0, hl),
                                    central_flux(f1[i], f1[i + 1], v2 - v1, h), r),
                       v1, a1, K_R[i], dt)
         # every load before the stores (else the loop is not vectorised)
@@ -439,7 +577,9 @@ def advance_cells(U, lam, dt, f1, D, cflag, cellpar, flags, ends, sidx, F, faces
             w0 = wo[i - 1]
             w1 = wo[i]
             w2 = wo[i + 1]
-            wn = conservative(w1, central_flux(0.5 * w0 * w0, 0.5 * w1 * w1, w1 - w0, h),
+            hl = 0.5 * face_speed(lam, i - 1)
+            h = 0.5 * face_speed(lam, i)
+            wn = conservative(w1, central_flux(0.5 * w0 * w0, 0.5 * w1 * w1, w1 - w0, hl),
                               central_flux(0.5 * w1 * w1, 0.5 * w2 * w2, w2 - w1, h),
                               dt * inv_dx[i])
             ok &= np.isfinite(wn) | ((cflag[i] & (FIRST | LAST)) != 0)
@@ -448,12 +588,14 @@ def advance_cells(U, lam, dt, f1, D, cflag, cellpar, flags, ends, sidx, F, faces
     for e in range(ends.size):
         i = ends[e]
         if not cflag[i] & FIRST:
+            h = 0.5 * face_speed(lam, i - 1)
             FL[0, i] = central_flux(Ao[i - 1] * uo[i - 1], Ao[i] * uo[i],
                                     _jump(cflag[i - 1], D[i - 1], Ao[i - 1], Ao[i]), h)
             FL[1, i] = central_flux(f1[i - 1], f1[i], uo[i] - uo[i - 1], h)
             FL[2, i] = central_flux(0.5 * wo[i - 1] * wo[i - 1], 0.5 * wo[i] * wo[i],
                                     wo[i] - wo[i - 1], h)
         if not cflag[i] & LAST:
+            h = 0.5 * face_speed(lam, i)
             FR[0, i] = central_flux(Ao[i] * uo[i], Ao[i + 1] * uo[i + 1],
                                     _jump(cflag[i], D[i], Ao[i], Ao[i + 1]), h)
             FR[1, i] = central_flux(f1[i], f1[i + 1], uo[i + 1] - uo[i], h)
@@ -947,9 +1089,9 @@ def limit_ends(U, lam, which, G, F, gidx, sidx, boundary, first, last, pc, zc, l
     beta = law[1]
     inv_beta = law[2]
     A_c = law[3]
-    inv_lam = 1.0 / lam  # (the ends are a chain of scalar operations: no divisions in it)
     for e in range(which.size):
         q = which[e]
+        inv_lam = 1.0 / node_speed(lam, q)  # the end's (its node's) speed
         i = gidx[0, q]
         if first[i] and last[i]:
             continue
@@ -1014,7 +1156,6 @@ def muscl_faces(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, Fc):
     precomputed in ``fix_law`` as for :func:`interior_fluxes`); selected in the
     one loop over all faces, which stays vectorised.
     """
-    h = 0.5 * lam
     u = U[1]
     w = U[2]
     Sp = S[0]
@@ -1035,13 +1176,14 @@ def muscl_faces(U, pc, S, AF, rho, lam, cflag, fix_law, wflags, Fc):
         ul, pl, fAl, ful = _face_blood(Al, u[j], pc[j], Sp[j], Su[j], 1.0, rho)
         ur, pr, fAr, fur = _face_blood(Ar, u[i], pc[i], Sp[i], Su[i], -1.0, rho)
         d = root_law_area_jump(pl, pr, m0[j], b0[j]) if cflag[j] & TAPERED else Ar - Al
+        h = 0.5 * face_speed(lam, j)
         FA[j] = central_flux(fAl, fAr, d, h)
         Fu[j] = central_flux(ful, fur, ur - ul, h)
     if wflags[0]:
         for j in range(m):
             wl, fwl = _face_catheter(w[j], Sw[j], 1.0)
             wr, fwr = _face_catheter(w[j + 1], Sw[j + 1], -1.0)
-            Fw[j] = central_flux(fwl, fwr, wr - wl, h)
+            Fw[j] = central_flux(fwl, fwr, wr - wl, 0.5 * face_speed(lam, j))
         wflags[2] = 1
     elif wflags[2]:
         Fw[:] = 0.0

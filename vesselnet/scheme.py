@@ -124,13 +124,24 @@ class CentralScheme:
         The flat network layout.
     cfl : float
         Courant number, ``dt lam = cfl dx`` (0.9 in the paper).
+    relaxation : {'global', 'local'}
+        ``global`` (the paper's scheme): one speed ``lam`` over the whole network.
+        ``local``: face-local speeds (:func:`kernels.local_speeds`): an interior
+        face the larger of its two cells' speeds, a node the largest of its ends'
+        cells', and ``dt = cfl min_i(dx_i / lam_i)`` with ``lam_i`` the larger of
+        cell ``i``'s two faces' speeds (``docs/orders.md``, "Local relaxation
+        speeds").
     """
 
     order = 1
+    RELAXATIONS = ("global", "local")
 
-    def __init__(self, layout: Layout, cfl: float = 0.9):
+    def __init__(self, layout: Layout, cfl: float = 0.9, relaxation: str = "global"):
         lay = self.layout = layout
         self.cfl = float(cfl)
+        if relaxation not in self.RELAXATIONS:
+            raise ValueError(f"relaxation {relaxation!r}: one of {self.RELAXATIONS}")
+        self.relaxation = relaxation
         n = lay.size
         self.dx_min = float(lay.dx.min())
         self.inv_dx = 1.0 / lay.dx
@@ -174,6 +185,38 @@ class CentralScheme:
         self._advance_args = (self._f1, self._D, self._cflag, self._cellpar, self._flags,
                               self._ends, self._sidx, self._F, self._faces, self._old)
         self._solve = [plan.fluxes for plan in self.plans]
+        if relaxation == "local":
+            self._init_local(lay)
+
+    def _init_local(self, lay: Layout) -> None:
+        """Work arrays of the face-local speeds; the local step replaces :meth:`step`."""
+        n = lay.size
+        ends = [plan.cell.shape for plan in self.plans]
+        nodes = np.cumsum([0] + [shape[0] for shape in ends])
+        # the flat node of every end, in the order of the gathered traces (gidx)
+        self._end_node = np.ascontiguousarray(np.concatenate(
+            [o + np.repeat(np.arange(shape[0]), shape[1]) for o, shape in zip(nodes, ends)]
+            + [np.zeros(0, int)]), dtype=np.int64)
+        self._s = np.zeros(n)  # cell speeds max(|u| + c, |w|)
+        self._lamF = np.zeros(n)  # speed of face i | i+1
+        self._lamN = np.zeros(max(int(nodes[-1]), 1))  # speed of each node
+        self._lamE = np.zeros(max(self._end_node.size, 1))  # speed of each end (its node's)
+        # each batch's node speeds as a column (nodes, 1): what its kernel and EndTraces get
+        for plan, a, b in zip(self.plans, nodes[:-1], nodes[1:]):
+            plan.lam_local = self._lamN[a:b].reshape(-1, 1)
+        self._local_args = (lay.beta, lay.A_c, lay.catheter, lay.rho, self._cflag, self.inv_dx,
+                            self._gidx, self._end_node)
+        self._faces_args = (self._cflag, self.inv_dx, self._gidx, self._end_node, self._lamF,
+                            self._lamN, self._lamE)
+        self._interior_local_args = (self._law, lay.catheter, lay.rho, self._fix, self._fix_law,
+                                     self._flags, self._p, self._f1, self._D, self._old,
+                                     self._gidx, self._G, self._s)
+        self.step = self._step_local
+
+    def _local_speeds(self, U, keep=False) -> float:
+        """Fill the cell, face, node and end speeds of ``U``; the largest ``lam_i / dx_i``."""
+        return kernels.local_speeds(U, *self._local_args, keep, self._s, self._lamF, self._lamN,
+                                    self._lamE)
 
     def _make_plans(self, lay: Layout) -> None:
         """Node batches with their traces and fluxes in two flat buffers, and the index maps."""
@@ -221,8 +264,14 @@ class CentralScheme:
     def initialise(self, U: np.ndarray) -> None:
         """Hand the traces of the initial state to every node condition (:meth:`NodeCondition.initialise`)."""
         lam = self._interior(U)
+        if self.relaxation == "local":
+            self._local_speeds(U)
         for plan in self.plans:
-            plan.condition.initialise(plan.traces(lam, 0.0))
+            plan.condition.initialise(plan.traces(self._node_lam(plan, lam), 0.0))
+
+    def _node_lam(self, plan, lam):
+        """The speed ``lam`` a node batch gets: the global number, or its nodes' local speeds."""
+        return plan.lam_local if self.relaxation == "local" else lam
 
     def speed(self, U: np.ndarray) -> float:
         """Relaxation speed ``max(|u| + c, |w|)`` over all cells (paper (20))."""
@@ -240,10 +289,17 @@ class CentralScheme:
         """
         FL, FR = self._FL, self._FR
         self._interior(U)
-        kernels.central_fluxes(U, self._f1, self._D, self._cflag, lam, FL, FR)
+        if self.relaxation == "local":  # lam is then ignored: the local speeds of U
+            self._local_speeds(U)
+        kernels.central_fluxes(U, self._f1, self._D, self._cflag, self._face_lam(lam), FL, FR)
         for plan in self.plans:
-            kernels.scatter(FL, FR, plan.cell, plan.orientation, *plan.fluxes(lam, t))
+            kernels.scatter(FL, FR, plan.cell, plan.orientation,
+                            *plan.fluxes(self._node_lam(plan, lam), t))
         return FL, FR
+
+    def _face_lam(self, lam):
+        """The interior faces' speeds: the global number, or the face-local speeds."""
+        return self._lamF if self.relaxation == "local" else lam
 
     def step(self, U: np.ndarray, t: float, dt_max: float) -> tuple[float, float]:
         """Advance ``U`` in place by one step of at most ``dt_max``; return ``(dt, lam)``.
@@ -266,6 +322,26 @@ class CentralScheme:
             self._raise_state(bad, t, "")
         for plan in self._stateful:
             plan.condition.advance(plan.traces(lam, t), plan.flux_A, dt)
+        return dt, lam
+
+    def _step_local(self, U: np.ndarray, t: float, dt_max: float) -> tuple[float, float]:
+        """:meth:`step` with face-local relaxation speeds; returns ``(dt, max lam)``."""
+        lam = kernels.interior_local(U, *self._interior_local_args)
+        rate = kernels.local_faces(self._s, *self._faces_args)
+        if not (lam > 0.0 and lam < _INF and rate < _INF):
+            self._raise_state(U, t, "non-finite state")
+        dt = self.cfl / rate
+        if dt > dt_max:
+            dt = dt_max
+        for plan in self.plans:
+            plan.fluxes(plan.lam_local, t)
+        if not _advance_cells(U, self._lamF, dt, *self._advance_args):
+            bad = U.copy()
+            rows = 3 if self._flags[1] else 2
+            U[:rows] = self._old[:rows]
+            self._raise_state(bad, t, "")
+        for plan in self._stateful:
+            plan.condition.advance(plan.traces(plan.lam_local, t), plan.flux_A, dt)
         return dt, lam
 
     def check(self, U: np.ndarray, t: float) -> None:
@@ -337,13 +413,18 @@ class MUSCLScheme(CentralScheme):
         forward-Euler stage and therefore of Heun's method; 0.7 still works,
         0.9 does not (docs/orders.md).
     limiter : {'minmod', 'mc', 'mc-smooth'}
+    relaxation : {'global', 'local'}
+        As for :class:`CentralScheme`; with ``local`` the cell speeds are those of
+        the cell averages, the second stage's the larger of the step start's and
+        the predictor's per cell, and ``dt`` that of the step start.
     """
 
     order = 2
     LIMITERS = {"minmod": 0, "mc": 1, "mc-smooth": 2}
 
-    def __init__(self, layout: Layout, cfl: float = 0.5, limiter: str = "minmod"):
-        super().__init__(layout, cfl)
+    def __init__(self, layout: Layout, cfl: float = 0.5, limiter: str = "minmod",
+                 relaxation: str = "global"):
+        super().__init__(layout, cfl, relaxation)
         n = layout.size
         self.limiter = self.LIMITERS[limiter]
         self._first = np.zeros(n, dtype=np.bool_)
@@ -425,18 +506,19 @@ class MUSCLScheme(CentralScheme):
         which = self._which
         for plan, entries in self._limit_plans:
             try:
-                plan.fluxes(lam, t)
+                plan.fluxes(self._node_lam(plan, lam), t)
                 plan.solved = True
             except SimulationError:  # these traces fail: cell averages instead
                 kernels.zero_slopes(plan.cell, U, self._S, self._AF)
                 which = np.setdiff1d(which, entries)
-        _limit_ends(U, lam, which, *self._limit_args)
+        _limit_ends(U, self._lamE if self.relaxation == "local" else lam, which,
+                    *self._limit_args)
 
     def _node_fluxes(self, U, lam, t):
         """Limit the end cells of the reconstructed ``U``; solve every node batch (flat ``_F``)."""
         self._limit(U, lam, t)
         for plan in self.plans:
-            plan.fluxes(lam, t)
+            plan.fluxes(self._node_lam(plan, lam), t)
 
     def _stage(self, U, lam, t, dt, out, base=None, base_w=True):
         """``out = U + dt L(U, t)`` of the reconstructed ``U``, or its mean with ``base``.
@@ -454,7 +536,7 @@ class MUSCLScheme(CentralScheme):
             self._raise_state(out, t, "")
 
     def _update(self, U, lam, dt, out, base, base_w=True):
-        return _muscl_update(U, lam, dt, base is not None, U if base is None else base, base_w,
+        return _muscl_update(U, self._face_lam(lam), dt, base is not None, U if base is None else base, base_w,
                              out, *self._update_args)
 
     def face_fluxes(self, U, lam, t):
@@ -463,10 +545,13 @@ class MUSCLScheme(CentralScheme):
         The step itself does not store the interior faces (:func:`kernels.muscl_update`).
         """
         self._reconstruct(U)
+        if self.relaxation == "local":  # lam is then ignored: the local speeds of U
+            self._local_speeds(U)
         self._node_fluxes(U, lam, t)
         lay = self.layout
         kernels.scatter_flat(self._sidx, self._F, self._FLm, self._FRm)
-        kernels.muscl_faces(U, self._pc, self._S, self._AF, lay.rho, lam, self._cflag,
+        kernels.muscl_faces(U, self._pc, self._S, self._AF, lay.rho, self._face_lam(lam),
+                            self._cflag,
                             self._fix_law, self._wflags, self._Fc)
         FL, FR = self._FLm.copy(), self._FRm.copy()
         kernels.face_arrays(self._Fc, self._first, self._last, FL, FR)
@@ -507,6 +592,48 @@ class MUSCLScheme(CentralScheme):
             p.condition.final_stage = True
             try:
                 p.condition.advance(p.traces(lam2, t + dt), F, dt)
+            finally:
+                p.condition.final_stage = False
+        U[...] = U2
+        return dt, lam
+
+    def _step_local(self, U, t, dt_max):
+        """:meth:`step` with face-local relaxation speeds (the ``lam`` passed on is ignored)."""
+        lam = self._reconstruct(U)
+        rate = self._local_speeds(U)
+        if not (lam > 0.0 and lam < _INF and rate < _INF):
+            self._raise_state(U, t, "non-finite state")
+        moving = bool(self._wflags[0])
+        dt = min(self.cfl / rate, dt_max)
+        stateful, saved, F0 = self._lumped, self._saved, self._F0
+        for p, old in zip(stateful, saved):
+            for k, v in p.condition.state.items():
+                old[k][...] = v
+        U1, U2 = self._U1, self._U2
+        try:
+            self._stage(U, lam, t, dt, U1)
+            for p, F in zip(stateful, F0):
+                F[...] = p.flux_A
+                p.condition.advance(p.traces(p.lam_local, t), p.flux_A, dt)
+            # stage 2: per cell the larger of the step start's and the predictor's speed
+            self._reconstruct(U1)
+            if not self._local_speeds(U1, keep=True) < _INF:
+                self._raise_state(U1, t, "non-finite state")
+            try:
+                self._stage(U1, lam, t + dt, dt, U2, base=U, base_w=moving)
+            except SimulationError as err:
+                raise SimulationError(err.message, where=err.where, time=t,
+                                      cell=err.cell) from err
+        except BaseException:
+            self._restore(stateful, saved)
+            raise
+        self._restore(stateful, saved)
+        for p, F in zip(stateful, F0):
+            F += p.flux_A
+            F *= 0.5
+            p.condition.final_stage = True
+            try:
+                p.condition.advance(p.traces(p.lam_local, t + dt), F, dt)
             finally:
                 p.condition.final_stage = False
         U[...] = U2
@@ -554,6 +681,7 @@ class HancockScheme(MUSCLScheme):
     """
 
     def __init__(self, layout: Layout, cfl: float = 0.9, limiter: str = "minmod"):
+        # (relaxation: local is not available here: the document rejects it)
         super().__init__(layout, cfl=cfl, limiter=limiter)
         n = layout.size
         self._QL = np.empty((4, n))

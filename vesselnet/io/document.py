@@ -66,7 +66,7 @@ and ``catheters`` then lists the fields of each
 ...                  "radius": 0.5, "wall": {"beta": 2e5}, "cells": 50}],
 ...     "nodes": {"in": {"type": "neumann"}, "out": {"type": "neumann"}}})
 >>> doc.data["vessels"][0]["radius"], doc.data["solver"]
-({'proximal': 0.5, 'distal': 0.5}, {'order': 1, 'cfl': 0.9, 'limiter': 'minmod', 'stepping': None})
+({'proximal': 0.5, 'distal': 0.5}, {'order': 1, 'cfl': 0.9, 'limiter': 'minmod', 'stepping': None, 'relaxation': 'global'})
 >>> network_ends(doc.data)["out"]
 [EndInfo(vessel='a', orientation=-1, catheter=False)]
 >>> load_document({"name": "x", "unit": "cgs"})  # doctest: +ELLIPSIS
@@ -187,6 +187,11 @@ _SOLVER = {
     "stepping": Param("choice", "time stepping at order 2: heun (MUSCL with Heun's two stages) "
                       "or hancock (MUSCL-Hancock, one stage); default heun",
                       default=None, choices=("heun", "hancock")),
+    "relaxation": Param("choice", "relaxation speed: global (one lam = max(|u| + c, |w|) over "
+                        "the network, the paper's scheme) or local (each face the larger of its "
+                        "two cells' speeds, each node the largest of its ends', dt = cfl "
+                        "min(dx_i / lam_i)); not with stepping: hancock", default="global",
+                        choices=("global", "local")),
 }
 _SOLVER_ALLOWED = {"order": "1 or 2"}
 
@@ -405,6 +410,9 @@ class _Checker:
             solver["stepping"] = method_key(solver)[1]
             if solver["cfl"] is None:
                 solver["cfl"] = method_of(solver).default_cfl
+            if solver["relaxation"] == "local" and solver["stepping"] == "hancock":
+                self.add(("solver", "relaxation"), "local is not available with stepping: "
+                         "hancock", "relaxation: global, or stepping: heun")
         out["run"] = self.run(doc.get("run"), out["vessels"])
         if out["vessels"] is not _BAD and out["nodes"] is not _BAD:
             self.topology(out["vessels"], out["nodes"])

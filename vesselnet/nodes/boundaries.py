@@ -44,7 +44,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernels import catheter_passthrough, jit
+from ..kernels import catheter_passthrough, jit, node_speed
 from ..model import area_from_pressure, pressure
 from ..params import Param
 from ..signals import Constant
@@ -117,7 +117,7 @@ def _velocity_closure(s, A, u, vu, Ag, vA, P, rho, lam, mass):
 # --------------------------------------------------------------------------- kernels
 
 @jit
-def inflow_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def inflow_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """Prescribed inflow; ``params[:, 0] = Q_in`` (into the network), ``[:, 1]`` = closure (a)."""
     A0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
     n = g.shape[1]
@@ -126,6 +126,7 @@ def inflow_kernel(g, law, orientation, catheter, params, rho, lam, out):
     H = out[2]
     catheter_passthrough(g, H, orientation, catheter)
     for j in range(n):
+        lam = node_speed(lams, j)
         s = orientation[j, 0]
         A = g[0, j, 0]
         vA = s * params[j, 0]
@@ -143,7 +144,7 @@ def inflow_kernel(g, law, orientation, catheter, params, rho, lam, out):
 
 
 @jit
-def pressure_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def pressure_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """Prescribed pressure; ``params[:, 0] = p_in``, ``params[:, 1]`` = closure (a)."""
     A0, beta, A_c, p_ext = law[0], law[1], law[2], law[3]
     n = g.shape[1]
@@ -152,6 +153,7 @@ def pressure_kernel(g, law, orientation, catheter, params, rho, lam, out):
     H = out[2]
     catheter_passthrough(g, H, orientation, catheter)
     for j in range(n):
+        lam = node_speed(lams, j)
         s = orientation[j, 0]
         A = g[0, j, 0]
         P = params[j, 0]
@@ -178,7 +180,7 @@ def _reflection_G(x, R, lam, su0, C, A_ref, beta, A_c, rho):
 
 
 @jit
-def reflection_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def reflection_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """Reflection coefficient; ``params[:, 0] = R_T``, ``[:, 1] = A(0)``, ``[:, 2] = u(0)``."""
     beta, A_c = law[1], law[2]
     n = g.shape[1]
@@ -187,6 +189,7 @@ def reflection_kernel(g, law, orientation, catheter, params, rho, lam, out):
     H = out[2]
     catheter_passthrough(g, H, orientation, catheter)
     for j in range(n):
+        lam = node_speed(lams, j)
         s = orientation[j, 0]
         A = g[0, j, 0]
         Q = g[3, j, 0]
@@ -250,7 +253,7 @@ def reflection_kernel(g, law, orientation, catheter, params, rho, lam, out):
 
 
 @jit
-def windkessel_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def windkessel_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """``p(A^c) = P + R Q_out``.
 
     ``params[:, 0] = R`` (R1), ``[:, 1] = P`` (P_c or p_out), ``[:, 2]`` = closure (a).
@@ -262,6 +265,7 @@ def windkessel_kernel(g, law, orientation, catheter, params, rho, lam, out):
     H = out[2]
     catheter_passthrough(g, H, orientation, catheter)
     for j in range(n):
+        lam = node_speed(lams, j)
         s = orientation[j, 0]
         A = g[0, j, 0]
         b = beta[j, 0]

@@ -40,7 +40,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import SimulationError
-from ..kernels import jit
+from ..kernels import jit, node_speed
 from ..model import pressure
 from ..params import Param
 from ..signals import Constant
@@ -118,7 +118,7 @@ PAPER, VELOCITY, FLOW = 0, 1, 2
 
 
 @jit
-def tip_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def tip_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """Batched tip fluxes; end 0 catheterised, end 1 free; mirrors ends into the paper's frame.
 
     ``params[j]``: ``MODE`` (``PAPER``, ``VELOCITY``: ``w_R = params[j, W_R]``, ``FLOW``:
@@ -133,6 +133,7 @@ def tip_kernel(g, law, orientation, catheter, params, rho, lam, out):
     H[:] = 0.0
     with_p = params.shape[1] > P_TIP
     for j in range(n):
+        lam = node_speed(lams, j)
         sm = -orientation[j, 0]  # +1 if the catheterised vessel ends at the tip
         sp = orientation[j, 1]   # +1 if the free vessel starts at the tip
         w_m = sm * g[2, j, 0]

@@ -68,7 +68,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernels import catheter_passthrough, jit
+from ..kernels import catheter_passthrough, jit, node_speed
 from ..model import tube_pressure
 from ..params import Param
 from ..signals import Constant
@@ -186,12 +186,13 @@ def clot_node(g, law, orientation, j, rho, lam, R, total, mass, F_A, F_u):
 
 
 @jit
-def clot_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def clot_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """Clots of a batch; ``params[:, 0] = R``, ``[:, 1]`` = closure (a), ``[:, 2]`` = total."""
     F_A = out[0]
     F_u = out[1]
     catheter_passthrough(g, out[2], orientation, catheter)
     for j in range(g.shape[1]):
+        lam = node_speed(lams, j)
         code = clot_node(g, law, orientation, j, rho, lam, params[j, 0], params[j, 2] != 0.0,
                          params[j, 1] != 0.0, F_A, F_u)
         if code != 0:

@@ -40,7 +40,7 @@ from numba import njit
 from numba.core.errors import NumbaError
 
 from .. import model
-from ..kernels import catheter_passthrough, pressure
+from ..kernels import catheter_passthrough, node_speed, pressure
 
 __all__ = ["GhostRecord", "TraceRecord", "build_kernel", "FAILURES"]
 
@@ -116,7 +116,7 @@ def _make(compile_, residual, pack, tube_pressure, passthrough, tol, max_iter, h
             G.p[k] = tube_pressure(G.A[k], tr.A0[k], tr.beta[k], tr.A_c[k], tr.p_ext[k])
 
     @compile_
-    def kernel(g, law, orientation, catheter, params, rho, lam, out):
+    def kernel(g, law, orientation, catheter, params, rho, lams, out):
         nodes, n = g.shape[1], g.shape[2]
         N = 2 * n
         z = np.empty(N)
@@ -130,6 +130,7 @@ def _make(compile_, residual, pack, tube_pressure, passthrough, tol, max_iter, h
         G = GhostRecord(np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
         passthrough(g, out[2], orientation, catheter)
         for j in range(nodes):
+            lam = node_speed(lams, j)
             for k in range(n):
                 s[k] = orientation[j, k]
                 scale[k] = abs(g[0, j, k])

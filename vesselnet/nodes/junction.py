@@ -70,7 +70,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernels import catheter_passthrough, jit
+from ..kernels import catheter_passthrough, jit, node_speed
 from ..model import area_from_pressure
 from ..params import Param
 from .base import NodeCondition, register
@@ -210,7 +210,7 @@ def static_pressure_node(g, law, orientation, j, m, rho, lam, bernoulli, F_A, F_
 
 
 @jit
-def static_junction_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def static_junction_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """Solvers S and T for each node of the batch.
 
     ``params[:, 0]`` is 1 for closure (a), 0 for (b); ``params[:, 1]`` is 1 for
@@ -223,6 +223,7 @@ def static_junction_kernel(g, law, orientation, catheter, params, rho, lam, out)
     H = out[2]
     catheter_passthrough(g, H, orientation, catheter)  # the catheter field, upwind 1-1
     for j in range(n):
+        lam = node_speed(lams, j)
         if params[j, 1] == 0.0:
             code = static_pressure_node(g, law, orientation, j, m, rho, lam, params[j, 0] == 0.0,
                                         F_A, F_u)

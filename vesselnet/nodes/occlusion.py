@@ -38,14 +38,14 @@ YAML::
 
 from __future__ import annotations
 
-from ..kernels import catheter_passthrough, jit
+from ..kernels import catheter_passthrough, jit, node_speed
 from .base import NodeCondition, register
 
 __all__ = ["Occlusion", "occlusion_kernel"]
 
 
 @jit
-def occlusion_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def occlusion_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """Closed wall at every end: ``F_A = 0``, ``F_u = v_u - s lam u``; catheter passes through."""
     n, m = g.shape[1], g.shape[2]
     F_A = out[0]
@@ -53,6 +53,7 @@ def occlusion_kernel(g, law, orientation, catheter, params, rho, lam, out):
     H = out[2]
     catheter_passthrough(g, H, orientation, catheter)
     for j in range(n):
+        lam = node_speed(lams, j)
         for k in range(m):
             s = orientation[j, k]
             u = g[1, j, k]
