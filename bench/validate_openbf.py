@@ -22,6 +22,7 @@ Usage::
     python bench/validate_openbf.py --reuse             # re-render from the cache
     python bench/validate_openbf.py --cases single-artery --orders 2 --limiter mc-smooth --cfl 0.7
     python bench/validate_openbf.py --cases single-artery --self-convergence 4
+    python bench/validate_openbf.py --relaxation local  # face-local speeds (docs/orders.md)
 
 The reference data are found as ``$VESSELNET_REFERENCE_DATA`` or
 the repository's ``reference-data/``.
@@ -49,7 +50,7 @@ BEGIN, END = "<!-- BEGIN GENERATED: bench/validate_openbf.py -->", \
     "<!-- END GENERATED: bench/validate_openbf.py -->"
 
 
-def cache_name(case, order, limiter=None, cfl=None, refine=1):
+def cache_name(case, order, limiter=None, cfl=None, refine=1, relaxation=None):
     """``<case>_o<order>`` for the validated setting, with ``_<limiter>_cfl<cfl>_x<refine>``
     for a variant."""
     name = f"{case}_o{order}"
@@ -59,24 +60,26 @@ def cache_name(case, order, limiter=None, cfl=None, refine=1):
         name += f"_cfl{cfl:g}"
     if refine != 1:
         name += f"_x{refine}"
+    if relaxation is not None:
+        name += f"_{relaxation}"
     return name + ".npz"
 
 
 def run_all(cases, orders, cache: Path, reuse: bool, progress: bool, *, limiter=None, cfl=None,
-            refine=1, refs=None):
+            refine=1, refs=None, relaxation=None):
     runs, refs = {}, dict(refs or {})
     for case in cases:
         if case not in refs:
             refs[case] = vo.load_reference(case)
         for order in orders:
-            path = cache / cache_name(case, order, limiter, cfl, refine)
+            path = cache / cache_name(case, order, limiter, cfl, refine, relaxation)
             if reuse and path.exists():
                 runs[case, order] = vo.CaseRun.load(path)
                 print(f"{case:14s} order {order}: cached ({path})", flush=True)
                 continue
             t0 = time.perf_counter()
             run = vo.run_case(case, order, cfl=cfl, limiter=limiter, refine=refine,
-                              ref=refs[case], progress=progress)
+                              ref=refs[case], progress=progress, relaxation=relaxation)
             run.save(path)
             runs[case, order] = run
             print(f"{case:14s} order {order}: {run.cycles} cycles, {run.stats.get('steps', 0):.0f} "
@@ -125,17 +128,21 @@ def main(argv=None) -> int:
                     help="study: order-2 limiter instead of ORDER2's (implies --no-doc)")
     ap.add_argument("--cfl", type=float,
                     help="study: Courant number instead of the validated one (implies --no-doc)")
+    ap.add_argument("--relaxation", choices=("global", "local"),
+                    help="study: solver.relaxation instead of the network's (implies --no-doc)")
     ap.add_argument("--refine", type=int, default=1,
                     help="study: run on this many times openBF's cells (implies --no-doc)")
     ap.add_argument("--self-convergence", type=int, metavar="K", default=0,
                     help="also run on K times the cells and print the self-convergence table "
                          "(implies --no-doc)")
     args = ap.parse_args(argv)
-    variant = args.limiter is not None or args.cfl is not None or args.refine != 1
+    variant = (args.limiter is not None or args.cfl is not None or args.refine != 1
+               or args.relaxation is not None)
     args.no_doc |= variant or args.self_convergence > 1
 
     runs, refs = run_all(args.cases, args.orders, args.cache, args.reuse, args.progress,
-                         limiter=args.limiter, cfl=args.cfl, refine=args.refine)
+                         limiter=args.limiter, cfl=args.cfl, refine=args.refine,
+                         relaxation=args.relaxation)
     summaries, errors = [], {}
     for case in args.cases:
         errors[case] = {}

@@ -107,8 +107,11 @@ class EndTraces:
         Which ends carry a catheter.
     rho : float
         Blood density [mass/length^3].
-    lam : float
-        Relaxation speed of the step [length/time].
+    lam : float or ndarray
+        Relaxation speed of the step [length/time]: one number (``solver:
+        {relaxation: global}``), or one per node as a column of shape ``(nodes,
+        1)`` (``relaxation: local``), which broadcasts against the ``(nodes,
+        ends)`` arrays.  :meth:`node_lam` gives node ``i``'s.
     t : float
         Time at which the fluxes are evaluated [time].
     """
@@ -128,6 +131,10 @@ class EndTraces:
     rho: float
     lam: float
     t: float
+
+    def node_lam(self, i: int) -> float:
+        """The relaxation speed of node ``i`` of the batch (:attr:`lam` per node or global)."""
+        return float(self.lam if np.ndim(self.lam) == 0 else np.ravel(self.lam)[i])
 
 
 def traces_of(g, static, lam, t) -> EndTraces:
@@ -351,7 +358,7 @@ class NodeCondition:
                                                          if tr.catheter[i, k] else "")
             for k in range(tr.A.shape[1]))
         raise SimulationError(f"{self.type_name}: {message} (ends {ends}; traces {traces};"
-                              f" lambda={tr.lam:.6g})", where=f"node {self.names[i]}", time=tr.t)
+                              f" lambda={tr.node_lam(i):.6g})", where=f"node {self.names[i]}", time=tr.t)
 
 
 # -- registry -----------------------------------------------------------------

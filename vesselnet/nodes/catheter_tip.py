@@ -471,7 +471,7 @@ class CatheterTip(NodeCondition):
             cell = None if self.end_cells is None else self.end_cells[i][0]
             raise SimulationError(
                 f"{self.COLLAPSE} at the tip {self.names[i]!r} ({message}; A={tr.A[i, 0]:.6g}"
-                f" u={tr.u[i, 0]:.6g} w={tr.w[i, 0]:.6g}, lambda={tr.lam:.6g})",
+                f" u={tr.u[i, 0]:.6g} w={tr.w[i, 0]:.6g}, lambda={tr.node_lam(i):.6g})",
                 where=f"vessel {end.vessel}", cell=cell, time=tr.t)
         super().fail(mask, message, tr)
 

@@ -240,11 +240,13 @@ def load_reference(case: str, reference=None) -> Reference:
 # --------------------------------------------------------------------------- running
 
 def network_mapping(case: str, order: int = 2, cfl: float | None = None,
-                    limiter: str | None = None, refine: int = 1) -> dict:
+                    limiter: str | None = None, refine: int = 1,
+                    relaxation: str | None = None) -> dict:
     """The shipped network of ``case`` with ``solver: {order, cfl, limiter}`` set (nothing else
     changed).  At order 2, ``cfl`` and ``limiter`` default to :data:`ORDER2`; at order 1 the
     network's Courant number is kept and ``limiter`` is ignored.  ``refine`` > 1 multiplies
-    every vessel's cells (a self-convergence diagnostic, :func:`run_case`)."""
+    every vessel's cells (a self-convergence diagnostic, :func:`run_case`); ``relaxation``
+    sets ``solver.relaxation`` (a study; default the network's, ``global``)."""
     mapping = _mapping(case)
     if int(refine) != 1:
         mapping["vessels"] = [dict(v, cells=int(v["cells"]) * int(refine))
@@ -257,17 +259,19 @@ def network_mapping(case: str, order: int = 2, cfl: float | None = None,
         solver["cfl"] = float(ORDER2["cfl"])
     if order != 1:
         solver["limiter"] = str(limiter if limiter is not None else ORDER2["limiter"])
+    if relaxation is not None:
+        solver["relaxation"] = str(relaxation)
     mapping["solver"] = solver
     return mapping
 
 
 def build_network(case: str, order: int = 2, cfl: float | None = None,
-                  limiter: str | None = None, refine: int = 1):
+                  limiter: str | None = None, refine: int = 1, relaxation: str | None = None):
     """:class:`vesselnet.Network` of ``case`` (inlet tables from ``networks/openbf``)."""
     from ..io.document import load_document
     from ..network import Network
 
-    doc = load_document(network_mapping(case, order, cfl, limiter, refine),
+    doc = load_document(network_mapping(case, order, cfl, limiter, refine, relaxation),
                         base_dir=networks_dir())
     return Network.from_document(doc)
 
@@ -317,7 +321,8 @@ class CaseRun:
 
 def run_case(case: str, order: int = 2, *, cfl: float | None = None, limiter: str | None = None,
              cycles: int | None = None, refine: int = 1, reference=None,
-             ref: Reference | None = None, progress: bool = False) -> CaseRun:
+             ref: Reference | None = None, progress: bool = False,
+             relaxation: str | None = None) -> CaseRun:
     """Run ``case`` for openBF's number of cycles and sample it at openBF's rows and stations.
 
     Parameters
@@ -342,11 +347,13 @@ def run_case(case: str, order: int = 2, *, cfl: float | None = None, limiter: st
         The reference-data folder, or the :class:`Reference` already read.
     progress : bool
         Progress bar.
+    relaxation : str, optional
+        ``solver.relaxation`` (``global``, ``local``); default the network's (a study).
     """
     from ..simulation import simulate
 
     ref = ref if ref is not None else load_reference(case, reference)
-    net = build_network(case, order, cfl, limiter, refine)
+    net = build_network(case, order, cfl, limiter, refine, relaxation)
     cycles = int(cycles) if cycles is not None else ref.cycles
     T = ref.period
     start = (cycles - 1) * T
