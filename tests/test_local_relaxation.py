@@ -18,6 +18,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -318,3 +319,23 @@ def test_unknown_relaxation_is_a_config_error():
     with pytest.raises(ValueError):
         CentralScheme(Layout(vesselnet.load_network(junction_network())), relaxation="x")
     assert MUSCLScheme.RELAXATIONS == ("global", "local")
+
+
+# -- a whole run with lumped node state ------------------------------------------------------------
+@pytest.mark.parametrize("order", [1, 2])
+def test_windkessel_network_local_close_to_global(order):
+    """Boileau's aortic bifurcation (inflow, junction, two Windkessels), 0.3 s: the local run
+    follows the global one (the schemes differ by their diffusion only), with fewer steps."""
+    path = Path(__file__).resolve().parents[1] / "networks" / "boileau2015" / "ibif.yaml"
+    out = {}
+    for relaxation in ("global", "local"):
+        net = vesselnet.load_network(path)
+        net.solver.update(order=order, relaxation=relaxation, cfl=0.9 if order == 1 else 0.5)
+        res = vesselnet.simulate(net, t_end=0.3, save_at=[0.3])
+        out[relaxation] = (res.stats["steps"], np.concatenate(
+            [np.asarray(res.field(v.name, "p"))[-1] for v in net.vessels]))
+    (sg, pg), (sl, pl) = out["global"], out["local"]
+    assert sl <= sg
+    scale = np.abs(pg).max()
+    assert np.abs(pl - pg).max() <= 0.01 * scale, np.abs(pl - pg).max() / scale
+    assert np.abs(pl - pg).max() > 0.0
