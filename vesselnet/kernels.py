@@ -360,6 +360,29 @@ def local_speeds(U, beta, A_c, catheter, rho, cflag, inv_dx, gidx, end_node, kee
 
 
 @jit
+def local_speeds_zc(U, zc, rho, catheter, cflag, inv_dx, gidx, end_node, keep, s, lamF, lamN,
+                    lamE):
+    """:func:`local_speeds` from the cells' impedances ``zc = rho c`` (of :func:`reconstruct`).
+
+    ``c = zc / rho``: no square root or division by the tube law per cell.
+    """
+    n = U.shape[1]
+    u = U[1]
+    w = U[2]
+    inv_rho = 1.0 / rho
+    top = np.uint64(0)
+    for i in range(n):
+        ww = abs(w[i]) if catheter[i] else 0.0
+        si = max(abs(u[i]) + zc[i] * inv_rho, ww)
+        if keep:
+            si = max(si, s[i])
+        top = max(top, speed_bits(si))
+        s[i] = si
+    rate = local_faces(s, cflag, inv_dx, gidx, end_node, lamF, lamN, lamE)
+    return rate if bits_speed(top) < np.inf else np.nan
+
+
+@jit
 def interior_local(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, old, gidx, G, s):
     """:func:`interior_fluxes` with every cell's speed ``s = max(|u| + c, |w|)`` stored.
 

@@ -265,7 +265,7 @@ class CentralScheme:
         """Hand the traces of the initial state to every node condition (:meth:`NodeCondition.initialise`)."""
         lam = self._interior(U)
         if self.relaxation == "local":
-            self._local_speeds(U)
+            CentralScheme._local_speeds(self, U)  # (no reconstruction here)
         for plan in self.plans:
             plan.condition.initialise(plan.traces(self._node_lam(plan, lam), 0.0))
 
@@ -491,6 +491,12 @@ class MUSCLScheme(CentralScheme):
     def _reconstruct(self, U):
         """Cell pressures, impedances, limited slopes and face areas of ``U``; its speed ``lam``."""
         return _reconstruct(U, *self._reconstruct_args)
+
+    def _local_speeds(self, U, keep=False) -> float:
+        """:meth:`CentralScheme._local_speeds` from the impedances of the last reconstruction."""
+        return kernels.local_speeds_zc(U, self._zc, self.layout.rho, self.layout.catheter,
+                                       *self._local_args[4:], keep, self._s, self._lamF,
+                                       self._lamN, self._lamE)
 
     def _limit(self, U, lam, t):
         """Limit the end cells of the reconstructed ``U`` against a first node solve.
