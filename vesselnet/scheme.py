@@ -142,6 +142,7 @@ class CentralScheme:
         if relaxation not in self.RELAXATIONS:
             raise ValueError(f"relaxation {relaxation!r}: one of {self.RELAXATIONS}")
         self.relaxation = relaxation
+        self._local = relaxation == "local"
         n = lay.size
         self.dx_min = float(lay.dx.min())
         self.inv_dx = 1.0 / lay.dx
@@ -204,6 +205,10 @@ class CentralScheme:
         # each batch's node speeds as a column (nodes, 1): what its kernel and EndTraces get
         for plan, a, b in zip(self.plans, nodes[:-1], nodes[1:]):
             plan.lam_local = self._lamN[a:b].reshape(-1, 1)
+            # every solve of the batch with its nodes' speeds, whatever lam it is passed (the
+            # global scheme's calls stay as they are)
+            plan.fluxes = (lambda solve, lams: lambda lam, t: solve(lams, t))(plan.fluxes,
+                                                                             plan.lam_local)
         self._local_args = (lay.beta, lay.A_c, lay.catheter, lay.rho, self._cflag, self.inv_dx,
                             self._gidx, self._end_node)
         self._faces_args = (self._cflag, self.inv_dx, self._gidx, self._end_node, self._lamF,
@@ -512,19 +517,18 @@ class MUSCLScheme(CentralScheme):
         which = self._which
         for plan, entries in self._limit_plans:
             try:
-                plan.fluxes(self._node_lam(plan, lam), t)
+                plan.fluxes(lam, t)
                 plan.solved = True
             except SimulationError:  # these traces fail: cell averages instead
                 kernels.zero_slopes(plan.cell, U, self._S, self._AF)
                 which = np.setdiff1d(which, entries)
-        _limit_ends(U, self._lamE if self.relaxation == "local" else lam, which,
-                    *self._limit_args)
+        _limit_ends(U, self._lamE if self._local else lam, which, *self._limit_args)
 
     def _node_fluxes(self, U, lam, t):
         """Limit the end cells of the reconstructed ``U``; solve every node batch (flat ``_F``)."""
         self._limit(U, lam, t)
         for plan in self.plans:
-            plan.fluxes(self._node_lam(plan, lam), t)
+            plan.fluxes(lam, t)
 
     def _stage(self, U, lam, t, dt, out, base=None, base_w=True):
         """``out = U + dt L(U, t)`` of the reconstructed ``U``, or its mean with ``base``.
@@ -542,7 +546,7 @@ class MUSCLScheme(CentralScheme):
             self._raise_state(out, t, "")
 
     def _update(self, U, lam, dt, out, base, base_w=True):
-        return _muscl_update(U, self._face_lam(lam), dt, base is not None, U if base is None else base, base_w,
+        return _muscl_update(U, self._lamF if self._local else lam, dt, base is not None, U if base is None else base, base_w,
                              out, *self._update_args)
 
     def face_fluxes(self, U, lam, t):
