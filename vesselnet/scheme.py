@@ -3,7 +3,9 @@ r"""The relaxation central scheme on the flat layout (paper eqs. (16)-(20)).
 One driver runs every network.  A step of the first-order scheme is
 
 1. the relaxation speed ``lam = max(|u| + c, |w|)`` over all cells (20) and
-   ``dt = cfl min(dx) / lam`` (a smaller ``dt`` if a save time is reached);
+   ``dt = cfl min(dx) / lam`` (a smaller ``dt`` if a save time is reached); with
+   ``solver: {relaxation: local}`` a speed per interior face and per node instead, and
+   ``dt = cfl min_i(dx_i / lam_i)`` (:class:`CentralScheme`, ``relaxation``);
 2. the *face values* of every cell (first order: the cell average itself;
    a second-order variant reconstructs them -- only
    :meth:`CentralScheme.face_fluxes` changes);
