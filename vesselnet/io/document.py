@@ -66,7 +66,7 @@ and ``catheters`` then lists the fields of each
 ...                  "radius": 0.5, "wall": {"beta": 2e5}, "cells": 50}],
 ...     "nodes": {"in": {"type": "neumann"}, "out": {"type": "neumann"}}})
 >>> doc.data["vessels"][0]["radius"], doc.data["solver"]
-({'proximal': 0.5, 'distal': 0.5}, {'order': 1, 'cfl': 0.9, 'limiter': 'minmod', 'stepping': None})
+({'proximal': 0.5, 'distal': 0.5}, {'order': 1, 'cfl': 0.9, 'limiter': 'minmod', 'stepping': None, 'relaxation': 'global'})
 >>> network_ends(doc.data)["out"]
 [EndInfo(vessel='a', orientation=-1, catheter=False)]
 >>> load_document({"name": "x", "unit": "cgs"})  # doctest: +ELLIPSIS

@@ -46,6 +46,11 @@ _SOLVER = {
     "stepping": Param("choice", "time stepping at order 2: heun (MUSCL with Heun's two stages) "
                       "or hancock (MUSCL-Hancock, one stage); default heun",
                       default=None, choices=("heun", "hancock")),
+    "relaxation": Param("choice", "relaxation speed: global (one lam = max(|u| + c, |w|) over "
+                        "the network, the paper's scheme) or local (each face the larger of its "
+                        "two cells' speeds, each node the largest of its ends', dt = cfl "
+                        "min(dx_i / lam_i)); not with stepping: hancock", default="global",
+                        choices=("global", "local")),
 }
 _SOLVER_ALLOWED = {"order": "1 or 2"}
 

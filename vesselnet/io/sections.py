@@ -61,6 +61,9 @@ class _NetworkChecker(_Checker):
             solver["stepping"] = method_key(solver)[1]
             if solver["cfl"] is None:
                 solver["cfl"] = method_of(solver).default_cfl
+            if solver["relaxation"] == "local" and solver["stepping"] == "hancock":
+                self.add(("solver", "relaxation"), "local is not available with stepping: "
+                         "hancock", "relaxation: global, or stepping: heun")
         out["run"] = self.run(doc.get("run"), out["vessels"])
         if out["vessels"] is not _BAD and out["nodes"] is not _BAD:
             self.topology(out["vessels"], out["nodes"])

@@ -40,7 +40,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import SimulationError
-from ..kernels import jit
+from ..kernels import jit, node_speed
 from ..model import pressure
 from ..params import Param
 from ..signals import Constant
@@ -119,7 +119,7 @@ PAPER, VELOCITY, FLOW = 0, 1, 2
 
 
 @jit
-def tip_kernel(g, law, orientation, catheter, params, rho, lam, out):
+def tip_kernel(g, law, orientation, catheter, params, rho, lams, out):
     """Batched tip fluxes; end 0 catheterised, end 1 free; mirrors ends into the paper's frame.
 
     ``params[j]``: ``MODE`` (``PAPER``, ``VELOCITY``: ``w_R = params[j, W_R]``, ``FLOW``:
@@ -134,6 +134,7 @@ def tip_kernel(g, law, orientation, catheter, params, rho, lam, out):
     H[:] = 0.0
     with_p = params.shape[1] > P_TIP
     for j in range(n):
+        lam = node_speed(lams, j)
         sm = -orientation[j, 0]  # +1 if the catheterised vessel ends at the tip
         sp = orientation[j, 1]   # +1 if the free vessel starts at the tip
         w_m = sm * g[2, j, 0]
@@ -467,7 +468,7 @@ class CatheterTip(NodeCondition):
             cell = None if self.end_cells is None else self.end_cells[i][0]
             raise SimulationError(
                 f"{self.COLLAPSE} at the tip {self.names[i]!r} ({message}; A={tr.A[i, 0]:.6g}"
-                f" u={tr.u[i, 0]:.6g} w={tr.w[i, 0]:.6g}, lambda={tr.lam:.6g})",
+                f" u={tr.u[i, 0]:.6g} w={tr.w[i, 0]:.6g}, lambda={tr.node_lam(i):.6g})",
                 where=f"vessel {end.vessel}", cell=cell, time=tr.t)
         super().fail(mask, message, tr)
 
