@@ -193,7 +193,7 @@ def profile_hancock(path: Path, steps: int) -> None:
     lay, sch, U, t = warm_scheme(path, 2, "hancock")
     clock = time.perf_counter_ns
     names = ["reconstruct", "save/restore lumped state", "limit (first node solve)",
-             "lumped state to mid-step", "predict", "gather + faces", "nodes",
+             "lumped state to mid-step", "predict + clip ends", "gather + faces", "nodes",
              "update", "lumped state", "copy into the state", "step", "saving"]
     rec = np.zeros((steps, len(names)))
     stateful = sch._lumped
@@ -213,8 +213,10 @@ def profile_hancock(path: Path, steps: int) -> None:
             p.condition.advance(p.traces(lam, t), p.flux_A, 0.5 * dt)
         c.append(clock())
         top = kernels.hancock_predict(U, *sch._predict_args, dt, sch.inv_dx, lay.K_R,
-                                      sch._QL, sch._QR)
+                                      sch._first, sch._last, sch._clip, sch._QL, sch._QR)
         lam2 = max(lam, top)
+        kernels.hancock_clip_ends(U, sch._pc, sch._zc, sch._muscl_law, lay.rho, sch._GH,
+                                  sch._gidx, sch._sidx, sch._QL, sch._QR)
         c.append(clock())
         kernels.gather_predicted(sch._QL, sch._QR, *sch._gather_args)
         kernels.hancock_faces(sch._QL, sch._QR, lay.rho, lam2, sch._cflag, sch._fix_law,
