@@ -186,3 +186,39 @@ def test_the_paper_suction_runs(tmp_path):
     net = hancock(net.with_cells(100), limiter="mc")
     res = vesselnet.simulate(net, save_at=[])
     assert np.isfinite(res.states[-1]).all() and res.stats["steps"] > 0
+
+
+def test_the_unclipped_predictor_is_the_cell_formula_bit_for_bit():
+    """``hancock_predict`` without clipping (minmod) runs in loops over few arrays; every face and
+    the speed bound are :func:`_predict_cell`'s, cell by cell, also where a predicted area is not
+    positive and the cell falls back to its average."""
+    from vesselnet import kernels
+
+    rng = np.random.default_rng(7)
+    n = 257
+    U = np.stack([rng.uniform(0.5, 2.0, n), rng.normal(0.0, 30.0, n), rng.normal(0.0, 5.0, n)])
+    pc = rng.normal(1e4, 3e3, n)
+    zc = rng.uniform(1e3, 5e3, n)
+    S = np.stack([rng.normal(0.0, 2e3, n), rng.normal(0.0, 10.0, n), rng.normal(0.0, 2.0, n)])
+    AF = U[0] + np.stack([-1.0, 1.0])[:, None] * rng.uniform(0.0, 0.3, n)
+    law = np.stack([np.sqrt(U[0]), rng.uniform(1e4, 1e5, n), np.zeros(n), np.zeros(n)])
+    law[2] = 1.0 / law[1]
+    inv_dx = rng.uniform(5.0, 50.0, n)
+    inv_dx[::17] = 5e3  # steep: predicted areas below zero, the fall-back
+    K_R = -rng.uniform(0.0, 50.0, n)
+    rho, dt = 1.06, 1e-4
+    none = np.zeros(n, dtype=np.bool_)
+    QL, QR = np.empty((4, n)), np.empty((4, n))
+    top = kernels.hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, none, none, False,
+                                  QL, QR)
+    fell_back = 0
+    expect_top = 0.0
+    for i in range(n):
+        aL, vL, wl, qL, aR, vR, wr, qR = kernels._predict_cell(
+            U[0, i], U[1, i], U[2, i], pc[i], S[0, i], S[1, i], S[2, i], AF[0, i], AF[1, i],
+            0.5 * dt * inv_dx[i], 0.5 * dt * K_R[i], 1.0 / rho, law[3, i], law[0, i], law[1, i])
+        assert (QL[:, i] == [aL, vL, wl, qL]).all() and (QR[:, i] == [aR, vR, wr, qR]).all(), i
+        fell_back += aL == U[0, i] and vL == U[1, i]
+        expect_top = max(expect_top, max(abs(vL), abs(vR)) + zc[i] / rho, abs(wl), abs(wr))
+    assert fell_back >= 5  # the fall-back was exercised
+    assert top == pytest.approx(expect_top, rel=1e-15)

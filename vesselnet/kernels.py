@@ -1337,7 +1337,9 @@ def muscl_update(U, lam, dt, average, base, base_w, out, pc, S, AF, rho, cflag, 
 @jit
 def _predicted_pressure(A, A_c, r_z, beta):
     """The pressure of a predicted face area by the cell's tube law (``A <= 0``: any value)."""
-    return tube_pressure(np.sqrt(max(A + A_c, 1e-300)), r_z, beta, 0.0)
+    x = A + A_c
+    # max(x, 1e-300) as a select (a NaN stays NaN), which vectorises
+    return tube_pressure(np.sqrt(1e-300 if 1e-300 > x else x), r_z, beta, 0.0)
 
 
 #: how far a predicted face may leave the range of its cell averages, in units of the smaller
@@ -1395,6 +1397,59 @@ def _predict_cell(A, u, w, p, sp, su, sw, AL, AR, r, hK, inv_rho, A_c, r_z, beta
 
 
 @jit
+def _predict_unclipped(Ac, uc, wc, pc, zc, Sp, Su, Sw, AFL, AFR, dt, inv_dx, K_R, inv_rho, A_c,
+                       r_z, beta, LA, Lu, Lw, Lp, RA, Ru, Rw, Rp):
+    """:func:`hancock_predict` without clipping (minmod): :func:`_predict_cell`'s arithmetic in
+    loops over few arrays; the speed bound of the faces.
+
+    One loop over all 22 arrays with the fall-back's selects stays scalar (LLVM does not
+    vectorise it; measured 2.5x slower on 9,000 cells); these loops vectorise and give the same
+    values bit for bit.
+    """
+    n = np.uint64(Ac.size)  # unsigned: no wraparound test on the indices
+    for i in range(n):  # areas and velocities
+        A = Ac[i]
+        u = uc[i]
+        su = Su[i]
+        AL = AFL[i]
+        AR = AFR[i]
+        r = 0.5 * dt * inv_dx[i]
+        uL = u - 0.5 * su
+        uR = u + 0.5 * su
+        dA = r * (AR * uR - AL * uL)
+        du = r * (u * su + Sp[i] * inv_rho) + 0.5 * dt * K_R[i] * u / A
+        LA[i] = AL - dA
+        RA[i] = AR - dA
+        Lu[i] = uL - du
+        Ru[i] = uR - du
+    for i in range(n):  # catheter velocity
+        w = wc[i]
+        sw = Sw[i]
+        dw = 0.5 * dt * inv_dx[i] * (w * sw)
+        Lw[i] = w - 0.5 * sw - dw
+        Rw[i] = w + 0.5 * sw - dw
+    for i in range(n):  # pressures, the cell's where a predicted area is not positive
+        aL = LA[i]
+        aR = RA[i]
+        ok = (aL > 0.0) & (aR > 0.0)
+        qL = _predicted_pressure(aL, A_c[i], r_z[i], beta[i])
+        qR = _predicted_pressure(aR, A_c[i], r_z[i], beta[i])
+        Lp[i] = qL if ok else pc[i]
+        Rp[i] = qR if ok else pc[i]
+    for i in range(n):  # rare: such a cell takes its average on both faces (first order)
+        if not ((LA[i] > 0.0) & (RA[i] > 0.0)):
+            LA[i] = RA[i] = Ac[i]
+            Lu[i] = Ru[i] = uc[i]
+            Lw[i] = Rw[i] = wc[i]
+    top = np.uint64(0)  # the largest speed_bits (a maximum that vectorises)
+    for i in range(n):
+        c = zc[i] * inv_rho
+        top = max(top, speed_bits(max(max(abs(Lu[i]), abs(Ru[i])) + c,
+                                      max(abs(Lw[i]), abs(Rw[i])))))
+    return bits_speed(top)
+
+
+@jit
 def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, first, last, clip, QL, QR):
     """Half-step predictor of every cell's left and right face values into ``QL, QR``.
 
@@ -1449,21 +1504,8 @@ def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, first, last, cl
     n = U.shape[1]
     top = np.uint64(0)  # the largest speed_bits (a maximum that vectorises)
     if not clip:
-        for i in range(n):
-            aL, vL, wl, qL, aR, vR, wr, qR = _predict_cell(
-                Ac[i], uc[i], wc[i], pc[i], Sp[i], Su[i], Sw[i], AFL[i], AFR[i],
-                0.5 * dt * inv_dx[i], 0.5 * dt * K_R[i], inv_rho, A_c[i], r_z[i], beta[i])
-            LA[i] = aL
-            Lu[i] = vL
-            Lw[i] = wl
-            Lp[i] = qL
-            RA[i] = aR
-            Ru[i] = vR
-            Rw[i] = wr
-            Rp[i] = qR
-            c = zc[i] * inv_rho
-            top = max(top, speed_bits(max(max(abs(vL), abs(vR)) + c, max(abs(wl), abs(wr)))))
-        return bits_speed(top)
+        return _predict_unclipped(Ac, uc, wc, pc, zc, Sp, Su, Sw, AFL, AFR, dt, inv_dx, K_R,
+                                  inv_rho, A_c, r_z, beta, LA, Lu, Lw, Lp, RA, Ru, Rw, Rp)
     # cells 1 .. n-2 with their faces inside a vessel clipped, in one branch-free loop (selects);
     # cells 0 and n - 1 (vessel ends) after it
     for i in range(_ONE, np.uint64(max(n - 1, 1))):
