@@ -228,6 +228,28 @@ def _cell(A, u, w, r0, beta, A_c, p_ext, L, T, rho):
 
 
 @jit
+def _jumps_and_traces(A, u, w, p, f1, D, fix, fix_law, gidx, G):
+    """The area jumps ``D`` across the tapered faces ``fix`` and the traces ``G`` of every node
+    end (rows ``A, u, w, A u, f1, p``) from the cells' state and pressures
+    (:func:`interior_fluxes`, :func:`interior_local`)."""
+    m0 = fix_law[0]
+    b0 = fix_law[1]
+    for k in range(fix.shape[0]):
+        for i in range(np.uint64(fix[k, 0]), np.uint64(fix[k, 1])):
+            D[i] = root_law_area_jump(p[i], p[i + _ONE], m0[i], b0[i])
+    for q in range(gidx.shape[1]):
+        i = gidx[0, q]
+        b = gidx[1, q]
+        st = gidx[2, q]
+        G[b] = A[i]
+        G[b + st] = u[i]
+        G[b + 2 * st] = w[i]
+        G[b + 3 * st] = A[i] * u[i]
+        G[b + 4 * st] = f1[i]
+        G[b + 5 * st] = p[i]
+
+
+@jit
 def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, old, gidx, G):
     """Everything of a first-order step that is per cell before the node conditions.
 
@@ -284,21 +306,7 @@ def interior_fluxes(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, fast, 
     lam, j = _fastest(A, u, w, beta, A_c, catheter, rho, fast, lam, j)
     flags[0] = j
     flags[1] = moving
-    m0 = fix_law[0]
-    b0 = fix_law[1]
-    for k in range(fix.shape[0]):
-        for i in range(np.uint64(fix[k, 0]), np.uint64(fix[k, 1])):
-            D[i] = root_law_area_jump(p[i], p[i + _ONE], m0[i], b0[i])
-    for q in range(gidx.shape[1]):
-        i = gidx[0, q]
-        b = gidx[1, q]
-        st = gidx[2, q]
-        G[b] = A[i]
-        G[b + st] = u[i]
-        G[b + 2 * st] = w[i]
-        G[b + 3 * st] = A[i] * u[i]
-        G[b + 4 * st] = f1[i]
-        G[b + 5 * st] = p[i]
+    _jumps_and_traces(A, u, w, p, f1, D, fix, fix_law, gidx, G)
     return lam
 
 
@@ -414,21 +422,7 @@ def interior_local(U, law, catheter, rho, fix, fix_law, flags, p, f1, D, old, gi
         A_old[i] = a
         u_old[i] = v
     flags[1] = moving
-    m0 = fix_law[0]
-    b0 = fix_law[1]
-    for k in range(fix.shape[0]):
-        for i in range(np.uint64(fix[k, 0]), np.uint64(fix[k, 1])):
-            D[i] = root_law_area_jump(p[i], p[i + _ONE], m0[i], b0[i])
-    for q in range(gidx.shape[1]):
-        i = gidx[0, q]
-        b = gidx[1, q]
-        st = gidx[2, q]
-        G[b] = A[i]
-        G[b + st] = u[i]
-        G[b + 2 * st] = w[i]
-        G[b + 3 * st] = A[i] * u[i]
-        G[b + 4 * st] = f1[i]
-        G[b + 5 * st] = p[i]
+    _jumps_and_traces(A, u, w, p, f1, D, fix, fix_law, gidx, G)
     return bits_speed(top)
 
 
