@@ -339,3 +339,17 @@ def test_windkessel_network_local_close_to_global(order):
     scale = np.abs(pg).max()
     assert np.abs(pl - pg).max() <= 0.01 * scale, np.abs(pl - pg).max() / scale
     assert np.abs(pl - pg).max() > 0.0
+
+
+def test_make_scheme_refuses_a_relaxation_it_does_not_have():
+    """A solver section changed in Python (not through the document's checks) is refused, not run
+    with the global speed."""
+    from vesselnet.layout import Layout
+    from vesselnet.simulation import make_scheme
+
+    lay = Layout(vesselnet.load_network(chain(["neumann", "neumann"], cells=10)))
+    with pytest.raises(ValueError, match="relaxation 'Local'"):
+        make_scheme(lay, {"order": 1, "relaxation": "Local"})
+    with pytest.raises(ValueError, match="MUSCL-Hancock has only 'global'"):
+        make_scheme(lay, {"order": 2, "stepping": "hancock", "relaxation": "local"})
+    assert make_scheme(lay, {"order": 2, "relaxation": "local"}).relaxation == "local"

@@ -112,7 +112,15 @@ def test_fixed_params():
     assert _one_end(Neumann).fixed_params
     assert _one_end(Inflow, flow=Constant(1.0)).fixed_params
     assert not _one_end(Inflow, flow=Table([0.0, 0.5], [0.0, 1.0], period=1.0)).fixed_params
-    assert Junction.fixed_params is True
+    assert _one_end(Junction).fixed_params
+
+    class Varying(Junction):  # a junction subclass with parameters in time is not fixed
+        type_name = "varying-junction-test"
+
+        def kernel_params(self, t):
+            return self._params * (1.0 + t)
+
+    assert not _one_end(Varying).fixed_params
 
     class Own(NodeCondition):  # overrides kernel_params without declaring it fixed
         type_name = "own-test"
@@ -156,3 +164,55 @@ def test_fixed_batches_called_with_arguments_looked_up_once(stepping):
     assert fixed == {"inflow": False, "junction": True, "windkessel": True}
     wk = next(p for p in sch.plans if p.condition.type_name == "windkessel")
     assert wk._fixed[4] is wk.condition.state["pressure"].base  # the live capacitor column
+
+
+
+class _CountingOutlet(NodeCondition):
+    """A transmissive outlet with the outflow volume ``V`` as lumped state, advanced in place."""
+
+    type_name = "counting-outlet-test"
+    ends = (1, 1)
+    parameters = {}
+    state_names = ("V",)
+
+    def solve(self, tr):
+        return tr.v_A, tr.v_u
+
+    def advance(self, tr, F_A, dt):
+        self.state["V"] += dt * (tr.orientation[:, 0] * F_A[:, 0])
+
+
+class _RebindingOutlet(_CountingOutlet):
+    """The same, binding a new array to ``V`` at every advance (allowed in a user condition)."""
+
+    type_name = "rebinding-outlet-test"
+
+    def advance(self, tr, F_A, dt):
+        self.state["V"] = self.state["V"] + dt * (tr.orientation[:, 0] * F_A[:, 0])
+
+
+@pytest.mark.parametrize("stepping", ["heun", "hancock"])
+def test_lumped_state_bound_anew_in_advance_is_saved_and_restored(stepping):
+    """The second-order steps undo their trial advances of the lumped state also where a
+    condition's ``advance`` binds a new array: in place and rebinding give the same volume."""
+    from conftest import chain
+    from vesselnet.nodes import register
+
+    for cls in (_CountingOutlet, _RebindingOutlet):
+        register(cls)
+    volumes = []
+    for outlet in ("counting-outlet-test", "rebinding-outlet-test"):
+        doc = chain([{"type": "inflow", "flow": {"expression": "10*sin(6.28*t)"}}, outlet],
+                    cells=20)
+        net = vesselnet.load_network(dict(doc, solver={"order": 2, "stepping": stepping}))
+        lay = Layout(net)
+        sch = make_scheme(lay, net.solver)
+        cond = next(p.condition for p in sch.plans if p.condition.type_name == outlet)
+        U = lay.initial_state()
+        sch.initialise(U)
+        t = 0.0
+        for _ in range(200):
+            dt, _ = sch.step(U, t, 1e9)
+            t += dt
+        volumes.append(float(cond.state["V"][0]))
+    assert volumes[1] == volumes[0] != 0.0

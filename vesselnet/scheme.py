@@ -492,9 +492,6 @@ class MUSCLScheme(CentralScheme):
         # lumped node state: its step-start copy and the first stage's end fluxes
         self._lumped = [p for p in self.plans if p.stateful]
         self._saved = [{k: v.copy() for k, v in p.condition.state.items()} for p in self._lumped]
-        # (live, step-start copy) of every lumped state array, for _save_lumped/_restore_lumped
-        self._state_pairs = [(v, old[k]) for p, old in zip(self._lumped, self._saved)
-                             for k, v in p.condition.state.items()]
         self._F0 = [np.empty_like(p.flux_A) for p in self._lumped]
         self._boundary = np.array(boundary, dtype=np.bool_)
         # the kernels' arguments after the state (and lam, dt, ...), looked up once
@@ -661,14 +658,22 @@ class MUSCLScheme(CentralScheme):
         return dt, lam
 
     def _save_lumped(self):
-        """Copy the lumped node state of the step start (in place)."""
-        for live, old in self._state_pairs:
-            old[...] = live
+        """Copy the lumped node state of the step start (in place).
+
+        The state arrays are looked up at every call: a condition's ``advance`` may bind a new
+        array to a state name instead of writing into the old one.
+        """
+        for p, old in zip(self._lumped, self._saved):
+            state = p.condition.state
+            for k, o in old.items():
+                o[...] = state[k]
 
     def _restore_lumped(self):
-        """Put the lumped node state back to the step start's copy."""
-        for live, old in self._state_pairs:
-            live[...] = old
+        """Put the lumped node state back to the step start's copy (in place)."""
+        for p, old in zip(self._lumped, self._saved):
+            state = p.condition.state
+            for k, o in old.items():
+                state[k][...] = o
 
 
 class HancockScheme(MUSCLScheme):
@@ -709,8 +714,10 @@ class HancockScheme(MUSCLScheme):
     limiter : {'minmod', 'mc', 'mc-smooth'}
     """
 
-    def __init__(self, layout: Layout, cfl: float = 0.9, limiter: str = "minmod"):
-        # (relaxation: local is not available here: the document rejects it)
+    def __init__(self, layout: Layout, cfl: float = 0.9, limiter: str = "minmod",
+                 relaxation: str = "global"):
+        if relaxation != "global":  # (the document rejects it first, with its place)
+            raise ValueError(f"relaxation {relaxation!r}: MUSCL-Hancock has only 'global'")
         super().__init__(layout, cfl=cfl, limiter=limiter)
         n = layout.size
         self._QL = np.empty((4, n))

@@ -98,10 +98,10 @@ def make_scheme(layout: Layout, solver: dict):
                                    "one of " + ", ".join(sorted({str(k[0]) for k in SCHEMES})))]
                           ) from None
     cfl = solver.get("cfl") or METHODS[key].default_cfl
-    local = {"relaxation": "local"} if solver.get("relaxation") == "local" else {}
+    relaxation = solver.get("relaxation") or "global"
     if order == 1:
-        return cls(layout, cfl=cfl, **local)
-    return cls(layout, cfl=cfl, limiter=solver.get("limiter", "minmod"), **local)
+        return cls(layout, cfl=cfl, relaxation=relaxation)
+    return cls(layout, cfl=cfl, limiter=solver.get("limiter", "minmod"), relaxation=relaxation)
 
 
 def _save_times(t_end: float, save_at: Iterable[float]) -> np.ndarray:

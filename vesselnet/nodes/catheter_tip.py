@@ -438,7 +438,8 @@ class CatheterTip(NodeCondition):
     @property
     def fixed_params(self) -> bool:
         """No signal varies and no pump sets its flow: ``kernel_params`` only returns ``_kp``."""
-        return not self._signals and not self._pump.size
+        return (not self._signals and not self._pump.size
+                and type(self).kernel_params is CatheterTip.kernel_params)
 
     def advance(self, tr, F_A, dt):
         """The volume the step removed; the pump's lumen flow over ``dt``.

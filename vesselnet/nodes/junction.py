@@ -265,7 +265,10 @@ class Junction(NodeCondition):
         self._params = np.array([[tot or c == "mass", tot]
                                  for c, tot in zip(self.params["closure"], total)], dtype=float)
 
-    fixed_params = True  # kernel_params returns the one array _params
+    @property
+    def fixed_params(self) -> bool:
+        """``kernel_params`` returns the one array ``_params`` (unless a subclass overrides it)."""
+        return type(self).kernel_params is Junction.kernel_params
 
     def kernel_params(self, t):
         return self._params
