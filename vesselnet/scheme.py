@@ -580,11 +580,19 @@ class MUSCLScheme(CentralScheme):
         return FL, FR
 
     def step(self, U, t, dt_max):
+        """:meth:`CentralScheme.step` by Heun's method, with either relaxation.
+
+        ``relaxation: local``: the time step from the face-local speeds, and in stage 2 per cell
+        the larger of the step start's and the predictor's speed (``lam`` is then only the
+        largest cell speed, for the record).
+        """
+        local = self._local
         lam = self._reconstruct(U)
-        if not (lam > 0.0 and lam < _INF):
+        rate = self._local_speeds(U) if local else 0.0
+        if not (lam > 0.0 and lam < _INF and rate < _INF):
             self._raise_state(U, t, "non-finite state")
         moving = bool(self._wflags[0])  # a catheter velocity of U is not zero
-        dt = min(self.cfl * self.dx_min / lam, dt_max)
+        dt = min(self.cfl / rate if local else self.cfl * self.dx_min / lam, dt_max)
         stateful, F0 = self._lumped, self._F0
         self._save_lumped()
         U1, U2 = self._U1, self._U2
@@ -593,9 +601,15 @@ class MUSCLScheme(CentralScheme):
             self._stage(U, lam, t, dt, U1)
             for p, F in zip(stateful, F0):
                 F[...] = p.flux_A
-                p.condition.advance(p.traces(lam, t), p.flux_A, dt)
+                p.condition.advance(p.traces(self._node_lam(p, lam), t), p.flux_A, dt)
             # stage 2: U2 = (U + U1 + dt L(U1, t + dt)) / 2
-            lam2 = max(lam, self._reconstruct(U1))
+            if local:
+                self._reconstruct(U1)
+                if not self._local_speeds(U1, keep=True) < _INF:
+                    self._raise_state(U1, t, "non-finite state")
+                lam2 = lam
+            else:
+                lam2 = max(lam, self._reconstruct(U1))
             try:
                 self._stage(U1, lam2, t + dt, dt, U2, base=U, base_w=moving)
             except SimulationError as err:  # raised at t + dt: the last good time is t
@@ -611,51 +625,13 @@ class MUSCLScheme(CentralScheme):
             F *= 0.5
             p.condition.final_stage = True
             try:
-                p.condition.advance(p.traces(lam2, t + dt), F, dt)
+                p.condition.advance(p.traces(self._node_lam(p, lam2), t + dt), F, dt)
             finally:
                 p.condition.final_stage = False
         U[...] = U2
         return dt, lam
 
-    def _step_local(self, U, t, dt_max):
-        """:meth:`step` with face-local relaxation speeds (the ``lam`` passed on is ignored)."""
-        lam = self._reconstruct(U)
-        rate = self._local_speeds(U)
-        if not (lam > 0.0 and lam < _INF and rate < _INF):
-            self._raise_state(U, t, "non-finite state")
-        moving = bool(self._wflags[0])
-        dt = min(self.cfl / rate, dt_max)
-        stateful, F0 = self._lumped, self._F0
-        self._save_lumped()
-        U1, U2 = self._U1, self._U2
-        try:
-            self._stage(U, lam, t, dt, U1)
-            for p, F in zip(stateful, F0):
-                F[...] = p.flux_A
-                p.condition.advance(p.traces(p.lam_local, t), p.flux_A, dt)
-            # stage 2: per cell the larger of the step start's and the predictor's speed
-            self._reconstruct(U1)
-            if not self._local_speeds(U1, keep=True) < _INF:
-                self._raise_state(U1, t, "non-finite state")
-            try:
-                self._stage(U1, lam, t + dt, dt, U2, base=U, base_w=moving)
-            except SimulationError as err:
-                raise SimulationError(err.message, where=err.where, time=t,
-                                      cell=err.cell) from err
-        except BaseException:
-            self._restore_lumped()
-            raise
-        self._restore_lumped()
-        for p, F in zip(stateful, F0):
-            F += p.flux_A
-            F *= 0.5
-            p.condition.final_stage = True
-            try:
-                p.condition.advance(p.traces(p.lam_local, t + dt), F, dt)
-            finally:
-                p.condition.final_stage = False
-        U[...] = U2
-        return dt, lam
+    _step_local = step  # (CentralScheme._init_local binds it: this step takes both speeds)
 
     def _save_lumped(self):
         """Copy the lumped node state of the step start (in place).
