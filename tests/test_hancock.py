@@ -190,8 +190,9 @@ def test_the_paper_suction_runs(tmp_path):
 
 def test_the_unclipped_predictor_is_the_cell_formula_bit_for_bit():
     """``hancock_predict`` without clipping (minmod) runs in loops over few arrays; every face and
-    the speed bound are :func:`_predict_cell`'s, cell by cell, also where a predicted area is not
-    positive and the cell falls back to its average."""
+    the speed bound are the predictor's formula, evaluated here in numpy with the same operations
+    (so to the bit), also where a predicted area is not positive and the cell falls back to its
+    average."""
     from vesselnet import kernels
 
     rng = np.random.default_rng(7)
@@ -211,14 +212,21 @@ def test_the_unclipped_predictor_is_the_cell_formula_bit_for_bit():
     QL, QR = np.empty((4, n)), np.empty((4, n))
     top = kernels.hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, none, none, False,
                                   QL, QR)
-    fell_back = 0
-    expect_top = 0.0
-    for i in range(n):
-        aL, vL, wl, qL, aR, vR, wr, qR = kernels._predict_cell(
-            U[0, i], U[1, i], U[2, i], pc[i], S[0, i], S[1, i], S[2, i], AF[0, i], AF[1, i],
-            0.5 * dt * inv_dx[i], 0.5 * dt * K_R[i], 1.0 / rho, law[3, i], law[0, i], law[1, i])
-        assert (QL[:, i] == [aL, vL, wl, qL]).all() and (QR[:, i] == [aR, vR, wr, qR]).all(), i
-        fell_back += aL == U[0, i] and vL == U[1, i]
-        expect_top = max(expect_top, max(abs(vL), abs(vR)) + zc[i] / rho, abs(wl), abs(wr))
-    assert fell_back >= 5  # the fall-back was exercised
-    assert top == pytest.approx(expect_top, rel=1e-15)
+    A, u, w = U
+    sp, su, sw = S
+    r = 0.5 * dt * inv_dx
+    uL, uR = u - 0.5 * su, u + 0.5 * su
+    dA = r * (AF[1] * uR - AF[0] * uL)
+    du = r * (u * su + sp * (1.0 / rho)) + 0.5 * dt * K_R * u / A
+    dw = r * (w * sw)
+    aL, aR = AF[0] - dA, AF[1] - dA
+    pL = 0.0 + law[1] * (np.sqrt(np.maximum(aL + law[3], 1e-300)) - law[0])
+    pR = 0.0 + law[1] * (np.sqrt(np.maximum(aR + law[3], 1e-300)) - law[0])
+    ok = (aL > 0.0) & (aR > 0.0)
+    assert (~ok).sum() >= 5  # the fall-back is exercised
+    expect_L = np.where(ok, [aL, uL - du, w - 0.5 * sw - dw, pL], [A, u, w, pc])
+    expect_R = np.where(ok, [aR, uR - du, w + 0.5 * sw - dw, pR], [A, u, w, pc])
+    assert np.array_equal(QL, expect_L) and np.array_equal(QR, expect_R)
+    speeds = np.maximum(np.maximum(abs(expect_L[1]), abs(expect_R[1])) + zc * (1.0 / rho),
+                        np.maximum(abs(expect_L[2]), abs(expect_R[2])))
+    assert top == speeds.max()

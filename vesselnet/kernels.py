@@ -1366,39 +1366,16 @@ def _clip_face(A, u, p, Wp, Wm, Wpn, Wmn, Wpf, Wmf, eP, eM, iz, z, r_z, inv_beta
 
 
 @jit
-def _predict_cell(A, u, w, p, sp, su, sw, AL, AR, r, hK, inv_rho, A_c, r_z, beta):
-    """A cell's predicted faces ``(A, u, w, p)`` left and right (:func:`hancock_predict`).
+def _predict_faces(Ac, uc, wc, pc, Sp, Su, Sw, AFL, AFR, dt, inv_dx, K_R, inv_rho, A_c, r_z, beta,
+                   LA, Lu, Lw, Lp, RA, Ru, Rw, Rp):
+    """Every cell's predicted faces, unclipped (:func:`hancock_predict`).
 
-    ``r = dt / (2 dx)``, ``hK = dt K_R / 2``; both faces the cell average where a predicted
-    area is not positive.
-    """
-    uL = u - 0.5 * su
-    uR = u + 0.5 * su
-    dA = r * (AR * uR - AL * uL)
-    du = r * (u * su + sp * inv_rho) + hK * u / A
-    dw = r * (w * sw)
-    aL = AL - dA
-    aR = AR - dA
-    vL = uL - du
-    vR = uR - du
-    wl = w - 0.5 * sw - dw
-    wr = w + 0.5 * sw - dw
-    qL = _predicted_pressure(aL, A_c, r_z, beta)
-    qR = _predicted_pressure(aR, A_c, r_z, beta)
-    ok = (aL > 0.0) & (aR > 0.0)  # else the cell average (selects: the loop vectorises)
-    return ((aL if ok else A), (vL if ok else u), (wl if ok else w), (qL if ok else p),
-            (aR if ok else A), (vR if ok else u), (wr if ok else w), (qR if ok else p))
-
-
-@jit
-def _predict_unclipped(Ac, uc, wc, pc, zc, Sp, Su, Sw, AFL, AFR, dt, inv_dx, K_R, inv_rho, A_c,
-                       r_z, beta, LA, Lu, Lw, Lp, RA, Ru, Rw, Rp):
-    """:func:`hancock_predict` without clipping (minmod): :func:`_predict_cell`'s arithmetic in
-    loops over few arrays; the speed bound of the faces.
-
-    One loop over all 22 arrays with the fall-back's selects stays scalar (LLVM does not
-    vectorise it; measured 2.5x slower on 9,000 cells); these loops vectorise and give the same
-    values bit for bit.
+    With ``r = dt / (2 dx)`` and the reconstructed faces ``A_{L,R}``, ``u -+ s_u/2``,
+    ``w -+ s_w/2``: both areas move by ``r (A_R u_R - A_L u_L)``, both velocities by
+    ``r (u s_u + s_p / rho)`` plus half a step of friction, both ``w`` by ``r w s_w``; the
+    pressures from the new areas.  Both faces take the cell average where a predicted area is
+    not positive.  In loops over few arrays: one loop over all 22 with the fall-back's selects
+    stays scalar (LLVM does not vectorise it; measured 2.5x slower on 9,000 cells).
     """
     n = np.uint64(Ac.size)  # unsigned: no wraparound test on the indices
     for i in range(n):  # areas and velocities
@@ -1435,8 +1412,13 @@ def _predict_unclipped(Ac, uc, wc, pc, zc, Sp, Su, Sw, AFL, AFR, dt, inv_dx, K_R
             LA[i] = RA[i] = Ac[i]
             Lu[i] = Ru[i] = uc[i]
             Lw[i] = Rw[i] = wc[i]
+
+
+@jit
+def _face_speeds(Lu, Ru, Lw, Rw, zc, inv_rho):
+    """A bound of the predicted faces' speeds, ``max(|u_f| + zc / rho, |w_f|)`` over the cells."""
     top = np.uint64(0)  # the largest speed_bits (a maximum that vectorises)
-    for i in range(n):
+    for i in range(np.uint64(Lu.size)):
         c = zc[i] * inv_rho
         top = max(top, speed_bits(max(max(abs(Lu[i]), abs(Ru[i])) + c,
                                       max(abs(Lw[i]), abs(Rw[i])))))
@@ -1496,70 +1478,49 @@ def hancock_predict(U, pc, zc, S, AF, law, rho, dt, inv_dx, K_R, first, last, cl
     LA, Lu, Lw, Lp = QL[0], QL[1], QL[2], QL[3]
     RA, Ru, Rw, Rp = QR[0], QR[1], QR[2], QR[3]
     n = U.shape[1]
-    top = np.uint64(0)  # the largest speed_bits (a maximum that vectorises)
-    if not clip:
-        return _predict_unclipped(Ac, uc, wc, pc, zc, Sp, Su, Sw, AFL, AFR, dt, inv_dx, K_R,
-                                  inv_rho, A_c, r_z, beta, LA, Lu, Lw, Lp, RA, Ru, Rw, Rp)
-    # cells 1 .. n-2 with their faces inside a vessel clipped, in one branch-free loop (selects);
-    # cells 0 and n - 1 (vessel ends) after it
-    for i in range(_ONE, np.uint64(max(n - 1, 1))):
-        u = uc[i]
-        w = wc[i]
-        p = pc[i]
-        su = Su[i]
-        sw = Sw[i]
-        aL, vL, wl, qL, aR, vR, wr, qR = _predict_cell(
-            Ac[i], u, w, p, Sp[i], su, sw, AFL[i], AFR[i], 0.5 * dt * inv_dx[i],
-            0.5 * dt * K_R[i], inv_rho, A_c[i], r_z[i], beta[i])
-        z = zc[i]
-        iz = 1.0 / z
-        Wp = u + p * iz
-        Wm = u - p * iz
-        fp = 0.5 * Sp[i] * iz
-        uL = u - 0.5 * su
-        uR = u + 0.5 * su
-        Pm = uc[i - _ONE] + pc[i - _ONE] * iz
-        Mm = uc[i - _ONE] - pc[i - _ONE] * iz
-        Pp = uc[i + _ONE] + pc[i + _ONE] * iz
-        Mp = uc[i + _ONE] - pc[i + _ONE] * iz
-        eP = CLIP_SLACK * min(abs(Wp - Pm), abs(Pp - Wp))
-        eM = CLIP_SLACK * min(abs(Wm - Mm), abs(Mp - Wm))
-        ew = CLIP_SLACK * min(abs(w - wc[i - _ONE]), abs(wc[i + _ONE] - w))
-        fi = first[i]
-        la = last[i]
-        bL, xL, rL = _clip_face(aL, vL, qL, Wp, Wm, Pm, Mm, uL - fp, uL + fp, eP, eM,
-                                iz, z, r_z[i], inv_beta[i], A_c[i])
-        bR, xR, rR = _clip_face(aR, vR, qR, Wp, Wm, Pp, Mp, uR + fp, uR - fp, eP, eM,
-                                iz, z, r_z[i], inv_beta[i], A_c[i])
-        wl = wl if fi else _clip(wl, w, wc[i - _ONE], w - 0.5 * sw, ew)
-        wr = wr if la else _clip(wr, w, wc[i + _ONE], w + 0.5 * sw, ew)
-        vL = vL if fi else xL
-        vR = vR if la else xR
-        LA[i] = aL if fi else bL
-        Lu[i] = vL
-        Lw[i] = wl
-        Lp[i] = qL if fi else rL
-        RA[i] = aR if la else bR
-        Ru[i] = vR
-        Rw[i] = wr
-        Rp[i] = qR if la else rR
-        c = zc[i] * inv_rho
-        top = max(top, speed_bits(max(max(abs(vL), abs(vR)) + c, max(abs(wl), abs(wr)))))
-    for i in (0, n - 1):
-        aL, vL, wl, qL, aR, vR, wr, qR = _predict_cell(
-            Ac[i], uc[i], wc[i], pc[i], Sp[i], Su[i], Sw[i], AFL[i], AFR[i], 0.5 * dt * inv_dx[i],
-            0.5 * dt * K_R[i], inv_rho, A_c[i], r_z[i], beta[i])
-        LA[i] = aL
-        Lu[i] = vL
-        Lw[i] = wl
-        Lp[i] = qL
-        RA[i] = aR
-        Ru[i] = vR
-        Rw[i] = wr
-        Rp[i] = qR
-        c = zc[i] * inv_rho
-        top = max(top, speed_bits(max(max(abs(vL), abs(vR)) + c, max(abs(wl), abs(wr)))))
-    return bits_speed(top)
+    _predict_faces(Ac, uc, wc, pc, Sp, Su, Sw, AFL, AFR, dt, inv_dx, K_R, inv_rho, A_c, r_z, beta,
+                   LA, Lu, Lw, Lp, RA, Ru, Rw, Rp)
+    if clip:
+        # cells 1 .. n-2: their faces inside a vessel clipped, in one branch-free loop (selects)
+        for i in range(_ONE, np.uint64(max(n - 1, 1))):
+            u = uc[i]
+            w = wc[i]
+            p = pc[i]
+            su = Su[i]
+            sw = Sw[i]
+            z = zc[i]
+            iz = 1.0 / z
+            Wp = u + p * iz
+            Wm = u - p * iz
+            fp = 0.5 * Sp[i] * iz
+            uL = u - 0.5 * su
+            uR = u + 0.5 * su
+            Pm = uc[i - _ONE] + pc[i - _ONE] * iz
+            Mm = uc[i - _ONE] - pc[i - _ONE] * iz
+            Pp = uc[i + _ONE] + pc[i + _ONE] * iz
+            Mp = uc[i + _ONE] - pc[i + _ONE] * iz
+            eP = CLIP_SLACK * min(abs(Wp - Pm), abs(Pp - Wp))
+            eM = CLIP_SLACK * min(abs(Wm - Mm), abs(Mp - Wm))
+            ew = CLIP_SLACK * min(abs(w - wc[i - _ONE]), abs(wc[i + _ONE] - w))
+            fi = first[i]
+            la = last[i]
+            aL, vL, qL = LA[i], Lu[i], Lp[i]
+            aR, vR, qR = RA[i], Ru[i], Rp[i]
+            bL, xL, rL = _clip_face(aL, vL, qL, Wp, Wm, Pm, Mm, uL - fp, uL + fp, eP, eM,
+                                    iz, z, r_z[i], inv_beta[i], A_c[i])
+            bR, xR, rR = _clip_face(aR, vR, qR, Wp, Wm, Pp, Mp, uR + fp, uR - fp, eP, eM,
+                                    iz, z, r_z[i], inv_beta[i], A_c[i])
+            wl = Lw[i]
+            wr = Rw[i]
+            Lw[i] = wl if fi else _clip(wl, w, wc[i - _ONE], w - 0.5 * sw, ew)
+            Rw[i] = wr if la else _clip(wr, w, wc[i + _ONE], w + 0.5 * sw, ew)
+            Lu[i] = vL if fi else xL
+            Ru[i] = vR if la else xR
+            LA[i] = aL if fi else bL
+            Lp[i] = qL if fi else rL
+            RA[i] = aR if la else bR
+            Rp[i] = qR if la else rR
+    return _face_speeds(Lu, Ru, Lw, Rw, zc, inv_rho)
 
 
 @jit
